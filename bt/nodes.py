@@ -1,0 +1,297 @@
+"""Behaviour trees as immutable values.
+
+A tree is built from frozen node objects: hashable, equal by structure, picklable and cheap to
+copy (copying a tree is sharing it). Runtime state (memory indices, counters, running leaves)
+never lives here; it lives in :class:`evobt.bt.runner.Runner`.
+
+Node kinds and their text spelling (see :mod:`evobt.bt.text`):
+
+=====================  ======================  ==================================================
+kind                   text                    semantics
+=====================  ======================  ==================================================
+``Leaf``               ``name``                condition or action, resolved by a vocabulary
+``Sequence``           ``(-> a b ...)``        reactive: every tick starts at the first child
+``Fallback``           ``(? a b ...)``         reactive: every tick starts at the first child
+``SequenceMem``        ``(->* a b ...)``       with memory: resumes at the child that was RUNNING
+``FallbackMem``        ``(?* a b ...)``        with memory: resumes at the child that was RUNNING
+``Parallel``           ``(par K a b ...)``     ticks all; SUCCESS when >= K succeed
+``Inverter``           ``(not a)``             swaps SUCCESS and FAILURE
+``ForceSuccess``       ``(force-success a)``   FAILURE becomes SUCCESS
+``ForceFailure``       ``(force-failure a)``   SUCCESS becomes FAILURE
+``Repeat``             ``(repeat N a)``        child must succeed N times
+``Retry``              ``(retry N a)``         up to N attempts while the child fails
+=====================  ======================  ==================================================
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import ClassVar
+
+
+class Node:
+    """Base of all node kinds. Every node has a tuple ``children`` (empty for leaves)."""
+
+    __slots__ = ()
+    children: tuple[Node, ...]
+    #: text keyword of the kind, e.g. ``"->"``; empty for leaves
+    keyword: ClassVar[str] = ""
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        """The same node with other children (same kind and parameters)."""
+        raise NotImplementedError
+
+    @property
+    def is_leaf(self) -> bool:
+        return not self.children and isinstance(self, Leaf)
+
+    def __str__(self) -> str:
+        from evobt.bt.text import to_text
+
+        return to_text(self)
+
+
+@dataclass(frozen=True, slots=True)
+class Leaf(Node):
+    """A condition or an action, named by an environment's vocabulary."""
+
+    name: str
+    children: ClassVar[tuple[Node, ...]] = ()
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        if children:
+            raise ValueError(f"leaf {self.name!r} cannot have children")
+        return self
+
+
+@dataclass(frozen=True, slots=True)
+class _Composite(Node):
+    children: tuple[Node, ...]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.children, tuple):
+            object.__setattr__(self, "children", tuple(self.children))
+        if not self.children:
+            raise ValueError(f"{type(self).__name__} needs at least one child")
+        for c in self.children:
+            if not isinstance(c, Node):
+                raise TypeError(f"{type(self).__name__} child {c!r} is not a Node")
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        return type(self)(tuple(children))
+
+
+@dataclass(frozen=True, slots=True)
+class Sequence(_Composite):
+    """Reactive sequence (→): ticks children left to right from the first, every tick;
+    returns the first FAILURE or RUNNING, SUCCESS when all succeed."""
+
+    keyword: ClassVar[str] = "->"
+
+
+@dataclass(frozen=True, slots=True)
+class Fallback(_Composite):
+    """Reactive fallback (?): ticks children left to right from the first, every tick;
+    returns the first SUCCESS or RUNNING, FAILURE when all fail."""
+
+    keyword: ClassVar[str] = "?"
+
+
+@dataclass(frozen=True, slots=True)
+class SequenceMem(_Composite):
+    """Sequence with memory: a tick resumes at the child that returned RUNNING last time;
+    children before it are not re-ticked. Memory clears on completion or halt."""
+
+    keyword: ClassVar[str] = "->*"
+
+
+@dataclass(frozen=True, slots=True)
+class FallbackMem(_Composite):
+    """Fallback with memory: a tick resumes at the child that returned RUNNING last time."""
+
+    keyword: ClassVar[str] = "?*"
+
+
+@dataclass(frozen=True, slots=True)
+class Parallel(Node):
+    """Ticks every child each tick. SUCCESS when at least ``threshold`` children succeeded,
+    FAILURE when so many failed that the threshold cannot be reached, RUNNING otherwise."""
+
+    threshold: int
+    children: tuple[Node, ...]
+    keyword: ClassVar[str] = "par"
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.children, tuple):
+            object.__setattr__(self, "children", tuple(self.children))
+        if not self.children:
+            raise ValueError("Parallel needs at least one child")
+        if not 1 <= self.threshold <= len(self.children):
+            raise ValueError(
+                f"Parallel threshold {self.threshold} must be between 1 and the number of "
+                f"children ({len(self.children)})"
+            )
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        children = tuple(children)
+        return Parallel(min(self.threshold, len(children)), children)
+
+
+@dataclass(frozen=True, slots=True)
+class _Decorator(Node):
+    child: Node
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.child, Node):
+            raise TypeError(f"{type(self).__name__} child {self.child!r} is not a Node")
+
+    @property
+    def children(self) -> tuple[Node, ...]:  # type: ignore[override]
+        return (self.child,)
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        (child,) = children
+        return type(self)(child)
+
+
+@dataclass(frozen=True, slots=True)
+class Inverter(_Decorator):
+    """SUCCESS ↔ FAILURE; RUNNING stays RUNNING."""
+
+    keyword: ClassVar[str] = "not"
+
+
+@dataclass(frozen=True, slots=True)
+class ForceSuccess(_Decorator):
+    """FAILURE becomes SUCCESS; RUNNING stays RUNNING."""
+
+    keyword: ClassVar[str] = "force-success"
+
+
+@dataclass(frozen=True, slots=True)
+class ForceFailure(_Decorator):
+    """SUCCESS becomes FAILURE; RUNNING stays RUNNING."""
+
+    keyword: ClassVar[str] = "force-failure"
+
+
+@dataclass(frozen=True, slots=True)
+class _Counted(Node):
+    n: int
+    child: Node
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.n, int) or self.n < 1:
+            raise ValueError(f"{type(self).__name__} count must be an integer >= 1, got {self.n!r}")
+        if not isinstance(self.child, Node):
+            raise TypeError(f"{type(self).__name__} child {self.child!r} is not a Node")
+
+    @property
+    def children(self) -> tuple[Node, ...]:  # type: ignore[override]
+        return (self.child,)
+
+    def with_children(self, children: tuple[Node, ...]) -> Node:
+        (child,) = children
+        return type(self)(self.n, child)
+
+
+@dataclass(frozen=True, slots=True)
+class Repeat(_Counted):
+    """Ticks the child again in the same tick each time it succeeds, until it has succeeded
+    ``n`` times (then SUCCESS). Child FAILURE → FAILURE; RUNNING → RUNNING, keeping the count."""
+
+    keyword: ClassVar[str] = "repeat"
+
+
+@dataclass(frozen=True, slots=True)
+class Retry(_Counted):
+    """Ticks the child again in the same tick each time it fails, up to ``n`` attempts in all
+    (then FAILURE). Child SUCCESS → SUCCESS; RUNNING → RUNNING, keeping the count."""
+
+    keyword: ClassVar[str] = "retry"
+
+
+COMPOSITE_KINDS: tuple[type[Node], ...] = (Sequence, Fallback, SequenceMem, FallbackMem)
+DECORATOR_KINDS: tuple[type[Node], ...] = (Inverter, ForceSuccess, ForceFailure)
+COUNTED_KINDS: tuple[type[Node], ...] = (Repeat, Retry)
+ALL_KINDS: tuple[type[Node], ...] = (
+    (Leaf,) + COMPOSITE_KINDS + (Parallel,) + DECORATOR_KINDS + COUNTED_KINDS
+)
+KIND_BY_KEYWORD: dict[str, type[Node]] = {k.keyword: k for k in ALL_KINDS if k.keyword}
+
+
+# --- tree operations (GP needs these) -------------------------------------------------------
+
+
+def iter_preorder(tree: Node) -> Iterator[Node]:
+    """All subtrees in preorder (root first); the position in this order is the node's index."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        stack.extend(reversed(node.children))
+
+
+def subtrees(tree: Node) -> list[Node]:
+    """The list of subtrees by preorder index: ``subtrees(t)[0] is t``."""
+    return list(iter_preorder(tree))
+
+
+def size(tree: Node) -> int:
+    """Number of nodes."""
+    n = 0
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        n += 1
+        stack.extend(node.children)
+    return n
+
+
+def depth(tree: Node) -> int:
+    """Depth of the tree: 1 for a single leaf."""
+    if not tree.children:
+        return 1
+    return 1 + max(depth(c) for c in tree.children)
+
+
+def leaf_names(tree: Node) -> list[str]:
+    """Leaf names in preorder, with repeats."""
+    return [n.name for n in iter_preorder(tree) if isinstance(n, Leaf)]
+
+
+def replace_at(tree: Node, index: int, new: Node) -> Node:
+    """A new tree where the subtree at preorder ``index`` is replaced by ``new``."""
+    if index == 0:
+        return new
+    if index < 0:
+        raise IndexError(f"subtree index {index} is negative")
+    offset = 1
+    children = list(tree.children)
+    for i, child in enumerate(children):
+        n = size(child)
+        if index < offset + n:
+            children[i] = replace_at(child, index - offset, new)
+            return tree.with_children(tuple(children))
+        offset += n
+    raise IndexError(f"subtree index {index} out of range for a tree of size {offset}")
+
+
+def path_to(tree: Node, index: int) -> list[int]:
+    """Child positions leading from the root to the subtree at preorder ``index``."""
+    path: list[int] = []
+    node = tree
+    while index:
+        offset = 1
+        for i, child in enumerate(node.children):
+            n = size(child)
+            if index < offset + n:
+                path.append(i)
+                node = child
+                index -= offset
+                break
+            offset += n
+        else:
+            raise IndexError("subtree index out of range")
+    return path

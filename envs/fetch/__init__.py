@@ -1,0 +1,1 @@
+"""Robot fetch task on pymunk."""

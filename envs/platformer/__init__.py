@@ -1,0 +1,1 @@
+"""Mario-like platformer on pymunk."""

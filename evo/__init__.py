@@ -1,0 +1,1 @@
+"""Genetic programming of behaviour trees on DEAP: genome, operators, evaluation, runs, CLI."""
