@@ -21,7 +21,6 @@ from collections.abc import Callable, Mapping
 from typing import Any, ClassVar
 
 import numpy as np
-
 from evobt.bt.planning import ActionTemplate
 from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary

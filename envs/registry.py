@@ -17,7 +17,17 @@ ENV_NAMES: tuple[str, ...] = tuple(_ENVS)
 
 
 def env_class(name: str) -> type[BTEnv]:
-    """The class of environment ``name``; unknown names get a clear error."""
+    """The class of environment ``name``: a built-in name, or ``"package.module:Class"`` for
+    an environment of your own (a :class:`BTEnv` subclass importable in every worker)."""
+    if ":" in name and name not in _ENVS:
+        module, _, cls_name = name.partition(":")
+        try:
+            cls = getattr(importlib.import_module(module), cls_name)
+        except (ImportError, AttributeError) as e:
+            raise ValueError(f"environment {name!r} cannot be imported: {e}") from None
+        if not (isinstance(cls, type) and issubclass(cls, BTEnv)):
+            raise ValueError(f"environment {name!r} is not a BTEnv subclass")
+        return cls
     try:
         target = _ENVS[name]
     except KeyError:

@@ -1,0 +1,121 @@
+"""Where evaluations run: ``serial``, ``process`` (default: all cores) or ``dask``.
+
+Every backend maps :func:`evobt.evo.evaluation.evaluate_task` over a list of tasks and returns
+the results in task order, so the run is the same on every backend. ``progress`` (optional) is
+called with the number of tasks just finished.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+from evobt.evo.evaluation import EvalResult, EvalTask, evaluate_task
+
+Progress = Callable[[int], None] | None
+
+
+class SerialBackend:
+    """Evaluate in this process, one task after the other."""
+
+    name = "serial"
+    workers = 1
+
+    def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
+        out = []
+        for t in tasks:
+            out.append(evaluate_task(t))
+            if progress:
+                progress(1)
+        return out
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self) -> SerialBackend:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class ProcessBackend(SerialBackend):
+    """A pool of worker processes on this machine, with an explicit start method."""
+
+    name = "process"
+
+    def __init__(self, workers: int = 0, start_method: str = "spawn") -> None:
+        self.workers = workers or os.cpu_count() or 1
+        ctx = multiprocessing.get_context(start_method)
+        self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+
+    def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
+        chunk = max(1, len(tasks) // (self.workers * 4))
+        out = []
+        for r in self._pool.map(evaluate_task, tasks, chunksize=chunk):
+            out.append(r)
+            if progress:
+                progress(1)
+        return out
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+class DaskBackend(SerialBackend):
+    """Dask distributed: a running scheduler at ``address``, or a LocalCluster of ``workers``
+    single-threaded worker processes when no address is given."""
+
+    name = "dask"
+
+    def __init__(self, address: str = "", workers: int = 0) -> None:
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError as e:  # pragma: no cover - depends on the install
+            raise RuntimeError(
+                "the dask backend needs dask distributed: pip install 'evobt[distributed]'"
+            ) from e
+        self._cluster = None
+        if address:
+            self._client = Client(address)
+        else:
+            n = workers or os.cpu_count() or 1
+            self._cluster = LocalCluster(
+                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+            )
+            self._client = Client(self._cluster)
+        self.workers = max(1, len(self._client.scheduler_info().get("workers", {})))
+
+    def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
+        from distributed import as_completed
+
+        # pure=False: identical tasks must each run (and never collapse into one key)
+        futures = self._client.map(evaluate_task, tasks, pure=False)
+        index = {f.key: i for i, f in enumerate(futures)}
+        out: list[Any] = [None] * len(tasks)
+        for f in as_completed(futures):
+            out[index[f.key]] = f.result()
+            if progress:
+                progress(1)
+        return out
+
+    def close(self) -> None:
+        self._client.close()
+        if self._cluster is not None:
+            self._cluster.close()
+
+
+def make_backend(
+    name: str, *, workers: int = 0, start_method: str = "spawn", dask_address: str = ""
+) -> SerialBackend:
+    """Build the backend called ``name``."""
+    if name == "serial":
+        return SerialBackend()
+    if name == "process":
+        return ProcessBackend(workers, start_method)
+    if name == "dask":
+        return DaskBackend(dask_address, workers)
+    raise ValueError(f"unknown backend {name!r}: expected serial, process or dask")

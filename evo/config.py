@@ -1,0 +1,299 @@
+"""Experiment configuration: TOML files, defaults, validation and ``--set`` overrides.
+
+A config is a nested dict. :data:`SCHEMA` gives every key, its type, default and the allowed
+values; :func:`load_config` merges a TOML file over the defaults, applies ``key=value``
+overrides and validates. Errors name the file, the key, the value and what is expected. The
+``[env]`` table is passed to the environment's constructor, which validates its own options.
+"""
+
+from __future__ import annotations
+
+import copy
+import tomllib
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from evobt.bt.errors import did_you_mean
+
+
+class ConfigError(ValueError):
+    """A config file or override is wrong: names the source, the key and what is expected."""
+
+
+@dataclass(frozen=True)
+class Key:
+    """One config key: its type, default, and a check with a human description."""
+
+    type: type | tuple[type, ...]
+    default: Any
+    expected: str
+    choices: tuple[Any, ...] | None = None
+    minimum: float | None = None
+    maximum: float | None = None
+
+    def check(self, value: Any) -> bool:
+        types = self.type if isinstance(self.type, tuple) else (self.type,)
+        if isinstance(value, bool) and bool not in types:
+            return False
+        if float in types and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, types):
+            return False
+        if self.choices is not None and value not in self.choices:
+            return False
+        if self.minimum is not None and value < self.minimum:
+            return False
+        return not (self.maximum is not None and value > self.maximum)
+
+
+MUTATION_OPERATORS = (
+    "uniform",
+    "node_replacement",
+    "shrink",
+    "insert_child",
+    "delete_child",
+    "sibling_swap",
+    "hoist",
+)
+
+SCHEMA: dict[str, Any] = {
+    "name": Key(str, "", "a run name (letters, digits, - and _); empty: the config's file name"),
+    "seed": Key(int, 1, "an integer >= 0", minimum=0),
+    "generations": Key(int, 20, "an integer >= 1", minimum=1),
+    "env": {
+        "name": Key(
+            str,
+            "fetch",
+            "an environment name: fetch, platformer, or 'package.module:Class' for your own BTEnv",
+        ),
+    },
+    "population": {
+        "size": Key(int, 40, "an integer >= 4", minimum=4),
+        "init": Key(str, "random", "'random' or 'seeded'", choices=("random", "seeded")),
+        "seeded_share": Key(float, 0.25, "a number between 0 and 1", minimum=0.0, maximum=1.0),
+        "keep_planned": Key(bool, False, "true or false"),
+        "init_min_depth": Key(int, 2, "an integer >= 1", minimum=1),
+        "init_max_depth": Key(int, 4, "an integer >= 1", minimum=1),
+        "plan_max_depth": Key(int, 6, "an integer >= 1", minimum=1),
+    },
+    "evaluation": {
+        "train_episodes": Key(int, 3, "an integer >= 1", minimum=1),
+        "test_episodes": Key(int, 10, "an integer >= 0", minimum=0),
+        "seed_policy": Key(str, "fixed", "'fixed' or 'rotate'", choices=("fixed", "rotate")),
+        "backend": Key(
+            str, "process", "'serial', 'process' or 'dask'", choices=("serial", "process", "dask")
+        ),
+        "workers": Key(int, 0, "an integer >= 0 (0: all cores)", minimum=0),
+        "dask_address": Key(str, "", "a scheduler address like tcp://host:8786, or empty"),
+        "start_method": Key(
+            str, "spawn", "'spawn', 'forkserver' or 'fork'", choices=("spawn", "forkserver", "fork")
+        ),
+    },
+    "selection": {
+        "mode": Key(
+            str,
+            "single",
+            "'single' (fitness - parsimony*size) or 'nsga2'",
+            choices=("single", "nsga2"),
+        ),
+        "method": Key(
+            str,
+            "tournament",
+            "'tournament' or 'double_tournament'",
+            choices=("tournament", "double_tournament"),
+        ),
+        "tournament_size": Key(int, 3, "an integer >= 2", minimum=2),
+        "elites": Key(int, 2, "an integer >= 0", minimum=0),
+        "parsimony": Key(float, 0.01, "a number >= 0 (fitness cost per node)", minimum=0.0),
+        "parsimony_size": Key(
+            float,
+            1.4,
+            "a number in [1, 2] (double tournament's size tournament)",
+            minimum=1.0,
+            maximum=2.0,
+        ),
+        "hall_of_fame": Key(int, 10, "an integer >= 1", minimum=1),
+    },
+    "variation": {
+        "crossover_prob": Key(float, 0.5, "a number between 0 and 1", minimum=0.0, maximum=1.0),
+        "mutation_prob": Key(float, 0.5, "a number between 0 and 1", minimum=0.0, maximum=1.0),
+        "max_depth": Key(int, 8, "an integer >= 2", minimum=2),
+        "max_size": Key(int, 60, "an integer >= 3", minimum=3),
+        "inverter": Key(bool, True, "true or false (offer (not x) to GP)"),
+        "mutation_weights": {
+            name: Key(float, 1.0, "a number >= 0", minimum=0.0) for name in MUTATION_OPERATORS
+        },
+    },
+}
+
+
+def defaults(schema: Mapping[str, Any] = SCHEMA) -> dict[str, Any]:
+    """The config made of every default value."""
+    out: dict[str, Any] = {}
+    for k, v in schema.items():
+        out[k] = defaults(v) if isinstance(v, Mapping) else copy.deepcopy(v.default)
+    return out
+
+
+def _merge(base: dict[str, Any], new: Mapping[str, Any]) -> None:
+    for k, v in new.items():
+        if isinstance(v, Mapping) and isinstance(base.get(k), dict):
+            _merge(base[k], v)
+        else:
+            base[k] = copy.deepcopy(v)
+
+
+def _validate(cfg: Mapping[str, Any], schema: Mapping[str, Any], prefix: str, source: str) -> None:
+    for k, v in cfg.items():
+        dotted = f"{prefix}{k}"
+        if dotted == "env" and isinstance(v, Mapping):
+            name = v.get("name", "fetch")
+            spec = schema["env"]["name"]
+            if not spec.check(name):
+                raise ConfigError(f"{source}: key 'env.name' = {name!r}: expected {spec.expected}")
+            continue
+        if k not in schema:
+            raise ConfigError(
+                f"{source}: unknown key '{dotted}': {did_you_mean(k, schema)} "
+                f"(valid keys here: {', '.join(schema)})"
+            )
+        spec = schema[k]
+        if isinstance(spec, Mapping):
+            if not isinstance(v, Mapping):
+                raise ConfigError(f"{source}: key '{dotted}' must be a table [{dotted}], got {v!r}")
+            _validate(v, spec, dotted + ".", source)
+        elif not spec.check(v):
+            raise ConfigError(f"{source}: key '{dotted}' = {v!r}: expected {spec.expected}")
+
+
+def _parse_value(text: str) -> Any:
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word is a string
+
+
+def apply_override(cfg: dict[str, Any], assignment: str) -> None:
+    """Apply one ``dotted.key=value`` override (value in TOML syntax; bare words are strings)."""
+    if "=" not in assignment:
+        raise ConfigError(
+            f"--set {assignment!r}: expected key=value, e.g. --set population.size=60"
+        )
+    key, _, raw = assignment.partition("=")
+    key = key.strip()
+    parts = key.split(".")
+    node = cfg
+    for p in parts[:-1]:
+        if not isinstance(node.get(p), dict):
+            node[p] = {} if p not in node else node[p]
+            if not isinstance(node[p], dict):
+                raise ConfigError(f"--set {key}: '{p}' is not a table")
+        node = node[p]
+    node[parts[-1]] = _parse_value(raw.strip())
+
+
+def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
+    """Checks that involve several keys."""
+    pop = cfg["population"]
+    if pop["init_min_depth"] > pop["init_max_depth"]:
+        raise ConfigError(
+            f"{source}: population.init_min_depth = {pop['init_min_depth']} is larger than "
+            f"population.init_max_depth = {pop['init_max_depth']}"
+        )
+    var = cfg["variation"]
+    if pop["init_max_depth"] > var["max_depth"]:
+        raise ConfigError(
+            f"{source}: population.init_max_depth = {pop['init_max_depth']} exceeds "
+            f"variation.max_depth = {var['max_depth']}"
+        )
+    sel = cfg["selection"]
+    if sel["elites"] >= pop["size"]:
+        raise ConfigError(
+            f"{source}: selection.elites = {sel['elites']} must be smaller than "
+            f"population.size = {pop['size']}"
+        )
+    if sel["mode"] == "nsga2" and pop["size"] % 4:
+        raise ConfigError(
+            f"{source}: population.size = {pop['size']}: NSGA-II mode needs a multiple of 4"
+        )
+    if not any(var["mutation_weights"].values()) and var["mutation_prob"] > 0:
+        raise ConfigError(
+            f"{source}: variation.mutation_weights are all 0 but variation.mutation_prob > 0"
+        )
+    ev = cfg["evaluation"]
+    if ev["dask_address"] and ev["backend"] != "dask":
+        raise ConfigError(
+            f"{source}: evaluation.dask_address is set but evaluation.backend = "
+            f"{ev['backend']!r}; use backend = 'dask'"
+        )
+
+
+def resolve(
+    raw: Mapping[str, Any], overrides: Iterable[str] = (), *, source: str = "<config>"
+) -> dict[str, Any]:
+    """Defaults, then ``raw``, then overrides; validated."""
+    cfg = defaults()
+    _validate(raw, SCHEMA, "", source)
+    _merge(cfg, raw)
+    for o in overrides:
+        apply_override(cfg, o)
+    _validate(cfg, SCHEMA, "", source if not overrides else f"{source} (with --set)")
+    check_consistency(cfg, source)
+    return cfg
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a TOML file; syntax errors name the file and line."""
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"{p}: no such config file")
+    try:
+        return tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError(f"{p}: invalid TOML: {e}") from None
+
+
+def load_config(path: str | Path, overrides: Iterable[str] = ()) -> dict[str, Any]:
+    """Load, merge over defaults, apply overrides and validate a config file."""
+    cfg = resolve(read_toml(path), list(overrides), source=str(path))
+    if not cfg["name"]:
+        cfg["name"] = Path(path).stem
+    return cfg
+
+
+def env_options(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """The ``[env]`` table without ``name``: the environment's constructor options."""
+    return {k: v for k, v in cfg["env"].items() if k != "name"}
+
+
+def to_toml(cfg: Mapping[str, Any]) -> str:
+    """Write a resolved config back as TOML (tables after plain keys)."""
+    lines: list[str] = []
+
+    def value(v: Any) -> str:
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        if isinstance(v, (int, float)):
+            return repr(v)
+        if isinstance(v, (list, tuple)):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        if isinstance(v, Mapping):
+            return "{ " + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + " }"
+        raise TypeError(f"cannot write {v!r} as TOML")
+
+    def table(prefix: str, t: Mapping[str, Any]) -> None:
+        plain = {k: v for k, v in t.items() if not isinstance(v, Mapping)}
+        sub = {k: v for k, v in t.items() if isinstance(v, Mapping)}
+        if prefix:
+            lines.append(f"\n[{prefix}]")
+        for k, v in plain.items():
+            lines.append(f"{k} = {value(v)}")
+        for k, v in sub.items():
+            table(f"{prefix}.{k}" if prefix else k, v)
+
+    table("", cfg)
+    return "\n".join(lines).lstrip("\n") + "\n"

@@ -1,0 +1,382 @@
+"""The GP loop: initial population, evaluation, selection, variation, logging, checkpoints.
+
+One :class:`Evolution` runs in a run folder (see :mod:`evobt.evo.runfolder`). After every
+generation it writes the log, the best tree, the hall of fame and an atomic checkpoint, so a run
+killed at any moment resumes (:meth:`Evolution.resume`) losing at most the generation in flight,
+and ends with the same log and best tree as the run left alone.
+
+Single-objective mode maximises ``task fitness - parsimony * size``; selection is a tournament
+(or DEAP's double tournament, which adds a size tournament) with elitism. ``nsga2`` mode keeps
+(task fitness, size) as two objectives and yields a Pareto front.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import statistics
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from deap import creator, tools
+from evobt.bt.nodes import Node
+from evobt.bt.text import parse, to_text
+from evobt.envs.base import BTEnv
+from evobt.envs.registry import make
+from evobt.evo import runfolder
+from evobt.evo.backends import SerialBackend, make_backend
+from evobt.evo.checkpoint import load_checkpoint, save_checkpoint
+from evobt.evo.config import ConfigError, env_options
+from evobt.evo.evaluation import (
+    EnvSpec,
+    EvalResult,
+    EvaluationError,
+    FitnessCache,
+    evaluate_trees,
+)
+from evobt.evo.genome import make_pset, to_tree
+from evobt.evo.operators import Limits, Variation
+from evobt.evo.rng import deap_uses
+from evobt.evo.seeding import planned_tree
+
+LOG_FIELDS = (
+    "generation",
+    "evaluations",
+    "total_evaluations",
+    "cache_hits",
+    "episodes",
+    "best_fitness",
+    "best_objective",
+    "mean_fitness",
+    "median_fitness",
+    "std_fitness",
+    "size_min",
+    "size_mean",
+    "size_max",
+    "best_size",
+    "heldout_best",
+    "wall_seconds",
+)
+
+
+def build_env(cfg: dict[str, Any]) -> BTEnv:
+    """The configured environment; its option errors become config errors naming env keys."""
+    try:
+        return make(cfg["env"]["name"], **env_options(cfg))
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f"[env] {cfg['env']['name']}: {e}") from None
+
+
+class Evolution:
+    """A GP run bound to a run folder and a resolved config."""
+
+    def __init__(
+        self,
+        cfg: dict[str, Any],
+        run_dir: Path,
+        *,
+        backend: SerialBackend | None = None,
+        progress: bool | None = None,
+        echo: Callable[[str], None] | None = None,
+    ) -> None:
+        self.cfg = cfg
+        self.run_dir = Path(run_dir)
+        self.env = build_env(cfg)
+        self.vocabulary = self.env.vocabulary()
+        self.env_spec = EnvSpec.of(cfg["env"]["name"], env_options(cfg))
+        var_cfg = cfg["variation"]
+        self.limits = Limits(var_cfg["max_size"], var_cfg["max_depth"])
+        self.multi = cfg["selection"]["mode"] == "nsga2"
+        self.cls = creator.EvobtIndividualMO if self.multi else creator.EvobtIndividual
+        self.pset = make_pset(self.vocabulary, inverter=var_cfg["inverter"])
+        self.rng = random.Random(cfg["seed"])
+        self.var = Variation(
+            self.pset,
+            self.vocabulary,
+            self.limits,
+            self.cls,
+            var_cfg["mutation_weights"],
+            self.rng,
+        )
+        self._own_backend = backend is None
+        self.backend = backend
+        self.progress = progress
+        self.echo = echo or (lambda _msg: None)
+        self.cache = FitnessCache()
+        self.logbook = tools.Logbook()
+        self.logbook.header = list(LOG_FIELDS)
+        self.hof = tools.HallOfFame(cfg["selection"]["hall_of_fame"], similar=_same_tree)
+        self.pareto = tools.ParetoFront(similar=_same_tree) if self.multi else None
+        self.population: list[Any] = []
+        self.generation = -1
+        self.total_evaluations = 0
+        self.wall_seconds = 0.0
+        self.plan: Node | None = None
+        self.heldout: dict[str, EvalResult] = {}
+        ev = cfg["evaluation"]
+        self.test_seeds = self.env.seeds("test", ev["test_episodes"]) if ev["test_episodes"] else []
+
+    # -- public -----------------------------------------------------------------------------
+
+    def run(self, generations: int | None = None) -> Path:
+        """Run (or continue) until ``generations`` generations after the initial one are done
+        (default: the config's). Returns the run folder."""
+        total = self.cfg["generations"] if generations is None else generations
+        if self.backend is None:
+            ev = self.cfg["evaluation"]
+            self.backend = make_backend(
+                ev["backend"],
+                workers=ev["workers"],
+                start_method=ev["start_method"],
+                dask_address=ev["dask_address"],
+            )
+        try:
+            with deap_uses(self.rng):
+                if self.generation < 0:
+                    self._initialise()
+                while self.generation < total:
+                    self._next_generation()
+        except EvaluationError as e:
+            runfolder.save_failure(self.run_dir, e)
+            raise
+        finally:
+            if self._own_backend and self.backend is not None:
+                self.backend.close()
+                self.backend = None
+        return self.run_dir
+
+    @classmethod
+    def resume(cls, run_dir: Path, **kw: Any) -> Evolution:
+        """The run of ``run_dir`` as its last checkpoint left it."""
+        cfg = runfolder.read_config(run_dir)
+        evo = cls(cfg, run_dir, **kw)
+        evo._restore(load_checkpoint(run_dir))
+        return evo
+
+    # -- generations ------------------------------------------------------------------------
+
+    def _seeds(self, generation: int) -> list[int]:
+        k = self.cfg["evaluation"]["train_episodes"]
+        if self.cfg["evaluation"]["seed_policy"] == "fixed":
+            return self.env.seeds("train", k)
+        return self.env.seeds("train", k * (generation + 1))[k * generation :]
+
+    def _initialise(self) -> None:
+        self.rng.seed(self.cfg["seed"])
+        pop_cfg = self.cfg["population"]
+        n = pop_cfg["size"]
+        population: list[Any] = []
+        if pop_cfg["init"] == "seeded" or pop_cfg["keep_planned"]:
+            self.plan = planned_tree(self.env, pop_cfg["plan_max_depth"])
+        if pop_cfg["init"] == "seeded":
+            assert self.plan is not None
+            n_seeded = max(1, round(pop_cfg["seeded_share"] * n))
+            plan_genome = self.var.genome(self.plan)
+            population.append(plan_genome)
+            while len(population) < n_seeded:
+                g = self.cls(plan_genome)
+                for _ in range(self.rng.randint(1, 3)):
+                    g, _op = self.var.mutate(g)
+                population.append(g)
+        lo, hi = pop_cfg["init_min_depth"], pop_cfg["init_max_depth"]
+        while len(population) < n:
+            population.append(self.var.random_genome(lo, hi))
+        self.generation = 0
+        start = time.perf_counter()
+        evals, hits = self._evaluate(population, 0)
+        if self.multi:
+            population = tools.selNSGA2(population, n)
+        self.population = population
+        self._record(evals, hits, time.perf_counter() - start)
+
+    def _next_generation(self) -> None:
+        start = time.perf_counter()
+        g = self.generation + 1
+        n = self.cfg["population"]["size"]
+        sel = self.cfg["selection"]
+        if self.multi:
+            parents = tools.selTournamentDCD(self.population, n)
+            offspring = self._vary(parents)
+            evals, hits = self._evaluate(offspring, g)
+            nxt = tools.selNSGA2(self.population + offspring, n)
+        else:
+            elites = [self.cls(e) for e in tools.selBest(self.population, sel["elites"])]
+            for e, src in zip(elites, tools.selBest(self.population, sel["elites"]), strict=True):
+                e.fitness.values = src.fitness.values
+            k = n - len(elites)
+            if sel["method"] == "double_tournament":
+                parents = tools.selDoubleTournament(
+                    self.population,
+                    k,
+                    fitness_size=sel["tournament_size"],
+                    parsimony_size=sel["parsimony_size"],
+                    fitness_first=True,
+                )
+            else:
+                parents = tools.selTournament(self.population, k, sel["tournament_size"])
+            offspring = self._vary(parents)
+            if self.cfg["population"]["keep_planned"] and self.plan is not None:
+                plan_text = to_text(self.plan)
+                if all(to_text(to_tree(i)) != plan_text for i in elites + offspring):
+                    offspring[-1] = self.var.genome(self.plan)
+            nxt = elites + offspring
+            if self.cfg["evaluation"]["seed_policy"] == "rotate":
+                for ind in nxt:  # new seeds: every fitness must be measured again
+                    del ind.fitness.values
+            evals, hits = self._evaluate(nxt, g)
+        self.population = nxt
+        self.generation = g
+        self._record(evals, hits, time.perf_counter() - start)
+
+    def _vary(self, parents: list[Any]) -> list[Any]:
+        vc = self.cfg["variation"]
+        off = []
+        for p in parents:
+            c = self.cls(p)
+            c.fitness.values = p.fitness.values
+            off.append(c)
+        for i in range(1, len(off), 2):
+            if self.rng.random() < vc["crossover_prob"]:
+                a, b = self.var.crossover(off[i - 1], off[i])
+                if list(a) != list(off[i - 1]):
+                    off[i - 1] = a
+                if list(b) != list(off[i]):
+                    off[i] = b
+        for i in range(len(off)):
+            if self.rng.random() < vc["mutation_prob"]:
+                m, _op = self.var.mutate(off[i])
+                if list(m) != list(off[i]):
+                    off[i] = m
+        return off
+
+    def _evaluate(self, population: list[Any], generation: int) -> tuple[int, int]:
+        todo = [ind for ind in population if not ind.fitness.valid]
+        trees = [to_tree(ind) for ind in todo]
+        seeds = self._seeds(generation)
+        with runfolder.progress_bar(
+            len(trees), f"gen {generation}/{self.cfg['generations']}", self.progress
+        ) as bar:
+            results, evals, hits = evaluate_trees(
+                trees, seeds, self.env_spec, self.backend, self.cache, bar.update
+            )
+        parsimony = self.cfg["selection"]["parsimony"]
+        for ind, res in zip(todo, results, strict=True):
+            ind.task_fitness = res.fitness
+            if self.multi:
+                ind.fitness.values = (res.fitness, float(len(ind)))
+            else:
+                ind.fitness.values = (res.fitness - parsimony * len(ind),)
+        for ind in population:  # clones of evaluated parents keep their task fitness
+            if not hasattr(ind, "task_fitness"):
+                ind.task_fitness = self._task_of(ind)
+        self.total_evaluations += evals
+        return evals, hits
+
+    def _task_of(self, ind: Any) -> float:
+        if self.multi:
+            return ind.fitness.values[0]
+        return ind.fitness.values[0] + self.cfg["selection"]["parsimony"] * len(ind)
+
+    def best(self) -> Any:
+        """The best individual of the current population (by task fitness in nsga2 mode,
+        ties broken by size)."""
+        if self.multi:
+            return max(self.population, key=lambda i: (i.fitness.values[0], -len(i)))
+        return tools.selBest(self.population, 1)[0]
+
+    def _record(self, evals: int, hits: int, seconds: float) -> None:
+        self.hof.update(self.population)
+        if self.pareto is not None:
+            self.pareto.update(self.population)
+        best = self.best()
+        best_tree = to_tree(best)
+        heldout = float("nan")
+        if self.test_seeds:
+            (res,), _e, _h = evaluate_trees(
+                [best_tree], self.test_seeds, self.env_spec, self.backend, self.cache
+            )
+            heldout = res.fitness
+        self.wall_seconds += seconds
+        tasks = [self._task_of(i) for i in self.population]
+        sizes = [len(i) for i in self.population]
+        k = self.cfg["evaluation"]["train_episodes"]
+        row = {
+            "generation": self.generation,
+            "evaluations": evals,
+            "total_evaluations": self.total_evaluations,
+            "cache_hits": hits,
+            "episodes": evals * k,
+            "best_fitness": self._task_of(best),
+            "best_objective": best.fitness.values[0],
+            "mean_fitness": statistics.fmean(tasks),
+            "median_fitness": statistics.median(tasks),
+            "std_fitness": statistics.pstdev(tasks),
+            "size_min": min(sizes),
+            "size_mean": statistics.fmean(sizes),
+            "size_max": max(sizes),
+            "best_size": len(best),
+            "heldout_best": heldout,
+            "wall_seconds": round(seconds, 3),
+        }
+        self.logbook.record(**row)
+        runfolder.write_generation(self, best_tree, row)
+        save_checkpoint(self.run_dir, self._state())
+        self.echo(
+            f"gen {self.generation:3d}  best {row['best_fitness']:.3f}  held-out "
+            f"{'-' if math.isnan(heldout) else f'{heldout:.3f}'}  size {len(best)}  "
+            f"evals {evals} (+{hits} cached)  {seconds:.1f}s"
+        )
+
+    # -- checkpoint -------------------------------------------------------------------------
+
+    def _state(self) -> dict[str, Any]:
+        def pack(inds: list[Any]) -> list[tuple[str, tuple[float, ...], float]]:
+            return [(to_text(to_tree(i)), tuple(i.fitness.values), i.task_fitness) for i in inds]
+
+        return {
+            "generation": self.generation,
+            "population": pack(self.population),
+            "hall_of_fame": pack(list(self.hof)),
+            "pareto": pack(list(self.pareto)) if self.pareto is not None else None,
+            "logbook": list(self.logbook),
+            "cache": self.cache.entries,
+            "cache_counts": (self.cache.hits, self.cache.misses),
+            "total_evaluations": self.total_evaluations,
+            "wall_seconds": self.wall_seconds,
+            "plan": to_text(self.plan) if self.plan is not None else None,
+            "python_random": self.rng.getstate(),
+        }
+
+    def _restore(self, state: dict[str, Any]) -> None:
+        def unpack(items: list[tuple[str, tuple[float, ...], float]]) -> list[Any]:
+            out = []
+            for text, values, task in items:
+                ind = self.var.genome(parse(text))
+                ind.fitness.values = values
+                ind.task_fitness = task
+                out.append(ind)
+            return out
+
+        self.generation = state["generation"]
+        self.population = unpack(state["population"])
+        self.hof.items = unpack(state["hall_of_fame"])
+        self.hof.keys = [i.fitness for i in reversed(self.hof.items)]
+        if self.pareto is not None and state["pareto"] is not None:
+            self.pareto.items = unpack(state["pareto"])
+            self.pareto.keys = [i.fitness for i in reversed(self.pareto.items)]
+        self.logbook = tools.Logbook()
+        self.logbook.header = list(LOG_FIELDS)
+        for row in state["logbook"]:
+            self.logbook.record(**row)
+        self.cache = FitnessCache(state["cache"])
+        self.cache.hits, self.cache.misses = state["cache_counts"]
+        self.total_evaluations = state["total_evaluations"]
+        self.wall_seconds = state["wall_seconds"]
+        self.plan = parse(state["plan"]) if state["plan"] else None
+        self.rng.setstate(state["python_random"])
+
+
+def _same_tree(a: Any, b: Any) -> bool:
+    return len(a) == len(b) and to_text(to_tree(a)) == to_text(to_tree(b))

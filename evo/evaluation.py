@@ -1,0 +1,162 @@
+"""Scoring trees: evaluation tasks, the worker function, and the fitness cache.
+
+A task is plain data (environment spec, tree text, episode seeds) so it crosses process and
+machine boundaries without pickling DEAP classes. :func:`evaluate_task` runs in a worker and
+never raises: an exception comes back as ``EvalResult.error`` with the traceback, and the
+engine stops the run naming the tree.
+
+Cache policy: the key is the tree's canonical text (after behaviour-preserving
+simplification, when :mod:`evobt.bt.simplify` is available) plus the episode seeds. Episodes are
+deterministic functions of (tree, seed), so a hit is exact: it costs nothing and is counted.
+With ``seed_policy = "fixed"`` every generation uses the same training seeds and hits carry over
+between generations; with ``"rotate"`` each generation draws new training seeds, so a hit only
+happens for duplicates within a generation (and for the held-out seeds, which never change).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import time
+import traceback
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from evobt.bt.nodes import Node
+from evobt.bt.text import parse, to_text
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """Which environment, with which options (JSON text, sorted keys: hashable)."""
+
+    name: str
+    options_json: str = "{}"
+
+    @classmethod
+    def of(cls, name: str, options: Mapping[str, Any]) -> EnvSpec:
+        return cls(name, json.dumps(dict(options), sort_keys=True))
+
+    @property
+    def options(self) -> dict[str, Any]:
+        return json.loads(self.options_json)
+
+
+@dataclass(frozen=True)
+class EvalTask:
+    """Score ``tree_text`` on the episodes ``seeds`` of ``env``."""
+
+    env: EnvSpec
+    tree_text: str
+    seeds: tuple[int, ...]
+
+
+@dataclass
+class EvalResult:
+    """Mean task fitness over the episodes, mean metrics, cost, or the error that occurred."""
+
+    fitness: float = float("nan")
+    metrics: dict[str, float] = field(default_factory=dict)
+    episodes: int = 0
+    steps: int = 0
+    seconds: float = 0.0
+    error: str | None = None
+
+
+@functools.lru_cache(maxsize=8)
+def _worker_env(spec: EnvSpec):  # one env per spec per process, reused across tasks
+    from evobt.envs.registry import make
+
+    return make(spec.name, **spec.options)
+
+
+def evaluate_task(task: EvalTask) -> EvalResult:
+    """Run the episodes of ``task`` (in whatever process this is) and average them."""
+    from evobt.envs.episode import run_episode
+
+    start = time.perf_counter()
+    try:
+        env = _worker_env(task.env)
+        tree = parse(task.tree_text, env.vocabulary())
+        fits: list[float] = []
+        sums: dict[str, float] = {}
+        for seed in task.seeds:
+            res = run_episode(env, tree, seed)
+            fits.append(res.fitness)
+            for k, v in res.metrics.items():
+                sums[k] = sums.get(k, 0.0) + float(v)
+        n = len(task.seeds)
+        metrics = {k: v / n for k, v in sums.items()}
+        steps = int(sums.get("physics_steps", 0))
+        return EvalResult(
+            fitness=sum(fits) / n,
+            metrics=metrics,
+            episodes=n,
+            steps=steps,
+            seconds=time.perf_counter() - start,
+        )
+    except Exception:  # noqa: BLE001 - reported to the engine, which stops the run
+        return EvalResult(error=traceback.format_exc(), seconds=time.perf_counter() - start)
+
+
+def cache_key_text(tree: Node) -> str:
+    """The canonical text the cache keys on (simplified when the simplifier is available)."""
+    try:
+        from evobt.bt.simplify import simplify
+    except ImportError:  # pragma: no cover - the simplifier ships with evobt.bt
+        return to_text(tree)
+    return to_text(simplify(tree))
+
+
+class FitnessCache:
+    """(canonical text, seeds) -> EvalResult, with hit and miss counters."""
+
+    def __init__(self, entries: dict[tuple[str, tuple[int, ...]], EvalResult] | None = None):
+        self.entries: dict[tuple[str, tuple[int, ...]], EvalResult] = dict(entries or {})
+        self.hits = 0
+        self.misses = 0
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+
+def evaluate_trees(
+    trees: Sequence[Node],
+    seeds: Sequence[int],
+    env: EnvSpec,
+    backend: Any,
+    cache: FitnessCache,
+    progress: Any = None,
+) -> tuple[list[EvalResult], int, int]:
+    """Score ``trees`` on ``seeds``: cache hits are free, the rest go to ``backend`` once per
+    distinct canonical tree. Returns (results in order, evaluations run, cache hits)."""
+    seeds_t = tuple(seeds)
+    keys = [(cache_key_text(t), seeds_t) for t in trees]
+    todo: dict[tuple[str, tuple[int, ...]], EvalTask] = {}
+    hits = 0
+    for key in keys:
+        if key in cache.entries or key in todo:
+            hits += 1
+            continue
+        todo[key] = EvalTask(env, key[0], seeds_t)
+    if todo:
+        results = backend.map(list(todo.values()), progress)
+        for key, res in zip(todo, results, strict=True):
+            if res.error is not None:
+                raise EvaluationError(todo[key].tree_text, seeds_t, res.error)
+            cache.entries[key] = res
+    cache.hits += hits
+    cache.misses += len(todo)
+    return [cache.entries[k] for k in keys], len(todo), hits
+
+
+class EvaluationError(RuntimeError):
+    """An exception inside an evaluation: names the tree and the seeds."""
+
+    def __init__(self, tree_text: str, seeds: tuple[int, ...], error: str) -> None:
+        self.tree_text = tree_text
+        self.seeds = seeds
+        self.error = error
+        last = error.strip().splitlines()[-1] if error.strip() else "unknown error"
+        super().__init__(f"evaluation of tree {tree_text} on seeds {list(seeds)} failed: {last}")

@@ -1,0 +1,225 @@
+"""Variation operators on genomes, and the validity rules they keep.
+
+Taken from DEAP (``deap.gp``): ``cxOnePoint`` (subtree crossover), ``mutUniform`` (replace a
+subtree by a random one), ``mutNodeReplacement`` (swap a node for one of the same arity, e.g.
+Seq3 <-> Fb3, or a leaf for another leaf), ``mutShrink`` (replace a node by one of its
+children) and ``genHalfAndHalf`` (ramped half-and-half initialisation).
+
+Written here because DEAP lacks them and BTs need them: ``sibling_swap`` (order is what a BT
+means: swapping two children changes priorities without changing content), ``insert_child`` and
+``delete_child`` (change a composite's arity, which fixed-arity DEAP primitives cannot), and
+``hoist`` (replace a subtree by one of its own subtrees: fights bloat).
+
+Validity (:func:`is_valid`): the tree has at least one action, and no Sequence ends with a
+condition (it could never act after its last check: useless, as the GP literature notes).
+Every operator returns a valid child within the size and depth limits, or an unchanged copy of
+its parent after a few failed attempts. All randomness comes from Python's ``random`` module,
+through the ``rng`` given to :class:`Variation` (DEAP's own operators are pointed at the same
+generator by :func:`evobt.evo.rng.deap_uses`).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import partial
+
+from deap import gp
+from evobt.bt.nodes import (
+    Fallback,
+    Inverter,
+    Leaf,
+    Node,
+    Sequence,
+    iter_preorder,
+    replace_at,
+    subtrees,
+)
+from evobt.bt.nodes import depth as tree_depth
+from evobt.bt.vocabulary import Vocabulary
+from evobt.evo.genome import MAX_ARITY, from_tree, to_tree
+
+ATTEMPTS = 10
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Size (nodes) and depth (levels, a leaf is 1) limits of genomes."""
+
+    max_size: int
+    max_depth: int
+
+
+def is_valid(tree: Node, vocabulary: Vocabulary) -> bool:
+    """At least one action, and no Sequence whose last child is a condition."""
+    has_action = False
+    for node in iter_preorder(tree):
+        if isinstance(node, Leaf):
+            if vocabulary.is_action(node.name) or node.name not in vocabulary:
+                has_action = True
+        elif isinstance(node, Sequence):
+            last = node.children[-1]
+            if isinstance(last, Leaf) and vocabulary.is_condition(last.name):
+                return False
+    return has_action
+
+
+def genome_ok(genome: gp.PrimitiveTree, vocabulary: Vocabulary, limits: Limits) -> bool:
+    """Valid and within limits."""
+    if len(genome) > limits.max_size or genome.height + 1 > limits.max_depth:
+        return False
+    return is_valid(to_tree(genome), vocabulary)
+
+
+class Variation:
+    """The configured operators over one primitive set, vocabulary and limits."""
+
+    def __init__(
+        self,
+        pset: gp.PrimitiveSet,
+        vocabulary: Vocabulary,
+        limits: Limits,
+        individual_cls: type,
+        mutation_weights: dict[str, float],
+        rng: random.Random,
+    ) -> None:
+        self.rng = rng
+        self.pset = pset
+        self.vocabulary = vocabulary
+        self.limits = limits
+        self.cls = individual_cls
+        ops: dict[str, Callable[[gp.PrimitiveTree], gp.PrimitiveTree]] = {
+            "uniform": self._mut_uniform,
+            "node_replacement": partial(_deap_mut, gp.mutNodeReplacement, pset=pset),
+            "shrink": partial(_deap_mut, gp.mutShrink),
+            "insert_child": self._tree_op(self._insert_child),
+            "delete_child": self._tree_op(partial(_delete_child, rng=rng)),
+            "sibling_swap": self._tree_op(partial(_sibling_swap, rng=rng)),
+            "hoist": self._tree_op(partial(_hoist, rng=rng)),
+        }
+        unknown = set(mutation_weights) - set(ops)
+        if unknown:
+            raise ValueError(f"unknown mutation operators: {sorted(unknown)}")
+        self.mutations = [(name, ops[name], w) for name, w in mutation_weights.items() if w > 0]
+
+    # -- initialisation ---------------------------------------------------------------------
+
+    def random_genome(self, min_depth: int, max_depth: int) -> gp.PrimitiveTree:
+        """Ramped half-and-half (DEAP), redrawn until valid and within limits."""
+        # DEAP's heights count edges: a tree of depth d (levels) has height d - 1.
+        for _ in range(100):
+            g = self.cls(gp.genHalfAndHalf(self.pset, min_depth - 1, max_depth - 1))
+            if genome_ok(g, self.vocabulary, self.limits):
+                return g
+        action = self.rng.choice(self.vocabulary.actions)
+        return self.cls(from_tree(Leaf(action), self.pset))
+
+    def genome(self, tree: Node) -> gp.PrimitiveTree:
+        return from_tree(tree, self.pset, self.cls)
+
+    # -- variation --------------------------------------------------------------------------
+
+    def crossover(
+        self, a: gp.PrimitiveTree, b: gp.PrimitiveTree
+    ) -> tuple[gp.PrimitiveTree, gp.PrimitiveTree]:
+        """DEAP's one-point subtree crossover; a child that breaks the rules is replaced by
+        its parent."""
+        for _ in range(ATTEMPTS):
+            ca, cb = self.cls(a), self.cls(b)
+            ca, cb = gp.cxOnePoint(ca, cb)
+            oka = genome_ok(ca, self.vocabulary, self.limits)
+            okb = genome_ok(cb, self.vocabulary, self.limits)
+            if oka or okb:
+                return (ca if oka else self.cls(a)), (cb if okb else self.cls(b))
+        return self.cls(a), self.cls(b)
+
+    def mutate(self, g: gp.PrimitiveTree) -> tuple[gp.PrimitiveTree, str]:
+        """One mutation chosen by weight; returns the child and the operator's name."""
+        names = [m[0] for m in self.mutations]
+        weights = [m[2] for m in self.mutations]
+        for _ in range(ATTEMPTS):
+            i = self.rng.choices(range(len(names)), weights=weights)[0]
+            child = self.mutations[i][1](self.cls(g))
+            if child is not None and genome_ok(child, self.vocabulary, self.limits):
+                return child, names[i]
+        return self.cls(g), "none"
+
+    def _mut_uniform(self, g: gp.PrimitiveTree) -> gp.PrimitiveTree:
+        expr = partial(gp.genGrow, min_=0, max_=2)
+        (child,) = gp.mutUniform(g, expr=expr, pset=self.pset)
+        return child
+
+    def _tree_op(
+        self, op: Callable[[Node], Node | None]
+    ) -> Callable[[gp.PrimitiveTree], gp.PrimitiveTree | None]:
+        def apply(g: gp.PrimitiveTree) -> gp.PrimitiveTree | None:
+            new = op(to_tree(g))
+            if new is None:
+                return None
+            if len(new.children) == 0 and not isinstance(new, Leaf):
+                return None
+            if tree_depth(new) > self.limits.max_depth:
+                return None
+            return self.cls(from_tree(new, self.pset))
+
+        return apply
+
+    def _insert_child(self, tree: Node) -> Node | None:
+        spots = [
+            i
+            for i, n in enumerate(subtrees(tree))
+            if isinstance(n, (Sequence, Fallback)) and len(n.children) < MAX_ARITY
+        ]
+        if not spots:
+            return None
+        i = self.rng.choice(spots)
+        node = subtrees(tree)[i]
+        leaf = Leaf(self.rng.choice(self.vocabulary.names))
+        kids = list(node.children)
+        kids.insert(self.rng.randrange(len(kids) + 1), leaf)
+        return replace_at(tree, i, node.with_children(tuple(kids)))
+
+
+def _deap_mut(op: Callable, g: gp.PrimitiveTree, **kw: object) -> gp.PrimitiveTree:
+    (child,) = op(g, **kw)
+    return child
+
+
+def _delete_child(tree: Node, rng: random.Random) -> Node | None:
+    nodes = subtrees(tree)
+    spots = [i for i, n in enumerate(nodes) if isinstance(n, (Sequence, Fallback))]
+    if not spots:
+        return None
+    i = rng.choice(spots)
+    node = nodes[i]
+    kids = list(node.children)
+    del kids[rng.randrange(len(kids))]
+    new = kids[0] if len(kids) == 1 else node.with_children(tuple(kids))
+    return replace_at(tree, i, new)
+
+
+def _sibling_swap(tree: Node, rng: random.Random) -> Node | None:
+    nodes = subtrees(tree)
+    spots = [i for i, n in enumerate(nodes) if isinstance(n, (Sequence, Fallback))]
+    if not spots:
+        return None
+    i = rng.choice(spots)
+    node = nodes[i]
+    a, b = rng.sample(range(len(node.children)), 2)
+    kids = list(node.children)
+    kids[a], kids[b] = kids[b], kids[a]
+    return replace_at(tree, i, node.with_children(tuple(kids)))
+
+
+def _hoist(tree: Node, rng: random.Random) -> Node | None:
+    nodes = subtrees(tree)
+    spots = [i for i, n in enumerate(nodes) if n.children]
+    if not spots:
+        return None
+    i = rng.choice(spots)
+    inner = subtrees(nodes[i])[1:]
+    return replace_at(tree, i, rng.choice(inner))
+
+
+__all__ = ["Inverter", "Limits", "Variation", "genome_ok", "is_valid"]
