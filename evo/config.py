@@ -186,10 +186,9 @@ def apply_override(cfg: dict[str, Any], assignment: str) -> None:
     parts = key.split(".")
     node = cfg
     for p in parts[:-1]:
-        if not isinstance(node.get(p), dict):
-            node[p] = {} if p not in node else node[p]
-            if not isinstance(node[p], dict):
-                raise ConfigError(f"--set {key}: '{p}' is not a table")
+        node.setdefault(p, {})
+        if not isinstance(node[p], dict):
+            raise ConfigError(f"--set {key}: '{p}' is not a table")
         node = node[p]
     node[parts[-1]] = _parse_value(raw.strip())
 
