@@ -25,9 +25,13 @@ kind                   text                    semantics
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import ClassVar
+
+#: a valid leaf name: letters, digits and ``_ - . : / < > = + %``, not starting with a digit
+LEAF_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_\-.:/<>=+%]*\Z")
 
 
 class Node:
@@ -58,6 +62,15 @@ class Leaf(Node):
 
     name: str
     children: ClassVar[tuple[Node, ...]] = ()
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not LEAF_NAME.match(self.name):
+            raise ValueError(
+                f"invalid leaf name {self.name!r}: expected letters, digits and "
+                "_ - . : / < > = + %, not starting with a digit"
+            )
+        if self.name in KIND_BY_KEYWORD:
+            raise ValueError(f"invalid leaf name {self.name!r}: it is a node keyword")
 
     def with_children(self, children: tuple[Node, ...]) -> Node:
         if children:
@@ -127,6 +140,11 @@ class Parallel(Node):
             object.__setattr__(self, "children", tuple(self.children))
         if not self.children:
             raise ValueError("Parallel needs at least one child")
+        for c in self.children:
+            if not isinstance(c, Node):
+                raise TypeError(f"Parallel child {c!r} is not a Node")
+        if not isinstance(self.threshold, int) or isinstance(self.threshold, bool):
+            raise ValueError(f"Parallel threshold must be an integer, got {self.threshold!r}")
         if not 1 <= self.threshold <= len(self.children):
             raise ValueError(
                 f"Parallel threshold {self.threshold} must be between 1 and the number of "
@@ -182,7 +200,7 @@ class _Counted(Node):
     child: Node
 
     def __post_init__(self) -> None:
-        if not isinstance(self.n, int) or self.n < 1:
+        if not isinstance(self.n, int) or isinstance(self.n, bool) or self.n < 1:
             raise ValueError(f"{type(self).__name__} count must be an integer >= 1, got {self.n!r}")
         if not isinstance(self.child, Node):
             raise TypeError(f"{type(self).__name__} child {self.child!r} is not a Node")

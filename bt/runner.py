@@ -13,7 +13,9 @@ clears). ``reset()`` halts whatever runs and clears all state, for a new episode
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Iterable, Mapping
+from types import CodeType
 
 from evobt.bt.errors import TreeError, did_you_mean
 from evobt.bt.nodes import (
@@ -29,6 +31,7 @@ from evobt.bt.nodes import (
     Retry,
     Sequence,
     SequenceMem,
+    iter_preorder,
 )
 from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary
@@ -57,7 +60,12 @@ class Runner:
         conditions: names that are conditions (RUNNING from them is an error); a
             :class:`Vocabulary` may be passed instead.
         trace: record, per tick, each ticked node's preorder index and returned status in
-            :attr:`last_trace` (off by default: it costs time).
+            :attr:`last_trace`, in the order the nodes finished (children before parents).
+            Off by default: it costs time.
+
+    Without tracing the tree is compiled to Python source (one function per inner node,
+    leaves inlined) and cached per tree shape; with tracing it runs as nested closures.
+    Both follow the same semantics (a property test checks they agree).
     """
 
     def __init__(
@@ -75,48 +83,90 @@ class Runner:
         self._trace_on = trace
         self.last_trace: list[tuple[int, Status]] = []
         self.last_halted: list[int] = []
-        self.ticks = 0
-        self._stamp: list[int] = []
+        self._t = 0
+        nodes = list(iter_preorder(tree))
+        self._stamp: list[int] = [0] * len(nodes)
         self._halt_fns: dict[int, Callable[[], None]] = {}
         self._clear_fns: list[Callable[[], None]] = []
+        self._memory: dict[int, list[int]] = {}
         self._running: list[int] = []
         self._prev_running: list[int] = []
-        self._tick_no = [0]
-        self._index = 0
-        self._running_append = self._running.append
-        self._root = self._compile(tree, leaves)
+        fns: list[LeafFn | None] = [None] * len(nodes)
+        kinds: list[int] = [0] * len(nodes)
+        for i, node in enumerate(nodes):
+            if isinstance(node, Leaf):
+                fn, kinds[i] = self._resolve_leaf(node.name, leaves)
+                fns[i] = fn
+                if kinds[i] == _HALTABLE:
+                    self._halt_fns[i] = fn.halt  # type: ignore[union-attr]
+            elif isinstance(node, (SequenceMem, FallbackMem, Repeat, Retry)):
+                mem = [0]
+                self._memory[i] = mem
+                clear = _clearer(mem)
+                self._halt_fns[i] = clear
+                self._clear_fns.append(clear)
+        self._ns: dict[str, object] = {"T": 0, "app": self._running.append}
+        if trace:
+            self._index = 0
+            self._root = self._compile(tree, fns, kinds)
+        else:
+            code = _generated_code(tree, tuple(kinds))
+            ns = self._ns
+            ns.update(SUCCESS=SUCCESS, FAILURE=FAILURE, RUNNING=RUNNING, st=self._stamp)
+            for i, fn in enumerate(fns):
+                if fn is not None:
+                    ns[f"f{i}"] = fn
+                    ns[f"norm{i}"] = self._normaliser(nodes[i].name, kinds[i])  # type: ignore[attr-defined]
+            for i, mem in self._memory.items():
+                ns[f"m{i}"] = mem
+            exec(code, ns)
+            self._root = ns["root"]  # type: ignore[assignment]
+
+    @property
+    def ticks(self) -> int:
+        """Number of ticks since the runner was built."""
+        return self._t
 
     # -- public ---------------------------------------------------------------------------
 
     def tick(self) -> Status:
         """Tick the root once and apply the halt contract. Returns the root's status."""
-        self._tick_no[0] += 1
-        self.ticks += 1
+        t = self._t + 1
+        self._t = t
+        ns = self._ns
+        ns["T"] = t
         if self._trace_on:
             self.last_trace = []
         status = self._root()
         prev = self._prev_running
         if prev:
-            t = self._tick_no[0]
             stamp = self._stamp
-            halted = [i for i in dict.fromkeys(prev) if stamp[i] != t]
+            halted = [i for i in prev if stamp[i] != t]
             if halted:
-                halted.sort()
+                if len(halted) > 1:
+                    halted = sorted(set(halted))
                 self.last_halted = halted
+                halt_fns = self._halt_fns
                 for i in halted:
-                    self._halt_fns[i]()
+                    halt_fns[i]()
             elif self.last_halted:
                 self.last_halted = []
         elif self.last_halted:
             self.last_halted = []
-        self._prev_running = self._running
-        self._running = []
-        self._running_append = self._running.append
+        running = self._running
+        if running:
+            self._prev_running = running
+            self._running = running = []
+            ns["app"] = running.append
+        elif prev:
+            self._prev_running = running
+            self._running = running = []
+            ns["app"] = running.append
         return status
 
     def reset(self) -> None:
         """Halt everything still RUNNING (once each, in preorder) and clear all memory."""
-        pending = sorted(dict.fromkeys(self._prev_running))
+        pending = sorted(set(self._prev_running))
         for i in pending:
             self._halt_fns[i]()
         self.last_halted = pending
@@ -126,72 +176,106 @@ class Runner:
         self._running.clear()
         self.last_trace = []
 
-    # -- compilation ----------------------------------------------------------------------
+    # -- leaves -----------------------------------------------------------------------------
 
-    def _new_index(self) -> int:
+    def _resolve_leaf(self, name: str, leaves: Mapping[str, LeafFn]) -> tuple[LeafFn, int]:
+        try:
+            fn = leaves[name]
+        except KeyError:
+            raise TreeError(
+                f"no callable for leaf {name!r}: {did_you_mean(name, leaves.keys())}",
+                source="runner",
+            ) from None
+        if not callable(fn):
+            raise TypeError(f"leaf {name!r} maps to {fn!r}, which is not callable")
+        if name in self._conditions:
+            return fn, _CONDITION
+        if callable(getattr(fn, "halt", None)):
+            return fn, _HALTABLE
+        return fn, _ACTION
+
+    def _normaliser(self, name: str, kind: int) -> Callable[[object], Status]:
+        """Maps a leaf's non-Status result to a Status, or raises the error naming the leaf."""
+
+        def norm(r: object) -> Status:
+            if r is True:
+                return SUCCESS
+            if r is False:
+                return FAILURE
+            if kind == _CONDITION and r is RUNNING:
+                raise ConditionRunningError(
+                    f"condition {name!r} returned RUNNING; conditions must return "
+                    "SUCCESS/FAILURE (or True/False)"
+                )
+            raise LeafResultError(f"leaf {name!r} returned {r!r}; expected a Status or a bool")
+
+        return norm
+
+    # -- closure compilation (tracing) ------------------------------------------------------
+
+    def _compile(
+        self, node: Node, fns: list[LeafFn | None], kinds: list[int]
+    ) -> Callable[[], Status]:
         i = self._index
         self._index += 1
-        self._stamp.append(0)
-        return i
+        fn = self._compile_node(i, node, fns, kinds)
 
-    def _compile(self, node: Node, leaves: Mapping[str, LeafFn]) -> Callable[[], Status]:
-        i = self._new_index()
-        fn = self._compile_node(i, node, leaves)
-        if self._trace_on:
+        def traced(f: Callable[[], Status] = fn, i: int = i) -> Status:
+            s = f()
+            self.last_trace.append((i, s))
+            return s
 
-            def traced(f: Callable[[], Status] = fn, i: int = i) -> Status:
-                s = f()
-                self.last_trace.append((i, s))
-                return s
-
-            return traced
-        return fn
+        return traced
 
     def _compile_node(
-        self, i: int, node: Node, leaves: Mapping[str, LeafFn]
+        self, i: int, node: Node, fns: list[LeafFn | None], kinds: list[int]
     ) -> Callable[[], Status]:
-        stamp, tick_no = self._stamp, self._tick_no
-        runner = self
+        stamp, ns = self._stamp, self._ns
         if isinstance(node, Leaf):
-            return self._compile_leaf(i, node, leaves)
-        kids = tuple(self._compile(c, leaves) for c in node.children)
-        if isinstance(node, Sequence):
-            if len(kids) == 1:
-                return kids[0]
+            fn = fns[i]
+            kind = kinds[i]
+            norm = self._normaliser(node.name, kind)
 
-            def sequence() -> Status:
+            def leaf() -> Status:
+                stamp[i] = ns["T"]  # type: ignore[assignment]
+                r = fn()  # type: ignore[misc]
+                if r is RUNNING:
+                    if kind == _CONDITION:
+                        return norm(r)
+                    if kind == _HALTABLE:
+                        ns["app"](i)  # type: ignore[operator]
+                    return r
+                if r is SUCCESS or r is FAILURE:
+                    return r
+                return norm(r)
+
+            return leaf
+        kids = tuple(self._compile(c, fns, kinds) for c in node.children)
+        if isinstance(node, (Sequence, Fallback)):
+            go_on = SUCCESS if isinstance(node, Sequence) else FAILURE
+
+            def reactive() -> Status:
+                s = go_on
                 for k in kids:
                     s = k()
-                    if s is not SUCCESS:
+                    if s is not go_on:
                         return s
-                return SUCCESS
+                return s
 
-            return sequence
-        if isinstance(node, Fallback):
-            if len(kids) == 1:
-                return kids[0]
-
-            def fallback() -> Status:
-                for k in kids:
-                    s = k()
-                    if s is not FAILURE:
-                        return s
-                return FAILURE
-
-            return fallback
+            return reactive
         if isinstance(node, (SequenceMem, FallbackMem)):
             go_on = SUCCESS if isinstance(node, SequenceMem) else FAILURE
-            mem = [0]
+            mem = self._memory[i]
             n = len(kids)
 
             def memory() -> Status:
-                stamp[i] = tick_no[0]
+                stamp[i] = ns["T"]  # type: ignore[assignment]
                 j = mem[0]
                 while j < n:
                     s = kids[j]()
                     if s is RUNNING:
                         mem[0] = j
-                        runner._running_append(i)
+                        ns["app"](i)  # type: ignore[operator]
                         return s
                     if s is not go_on:
                         mem[0] = 0
@@ -200,11 +284,6 @@ class Runner:
                 mem[0] = 0
                 return go_on
 
-            def clear() -> None:
-                mem[0] = 0
-
-            self._halt_fns[i] = clear
-            self._clear_fns.append(clear)
             return memory
         if isinstance(node, Parallel):
             need = node.threshold
@@ -225,47 +304,26 @@ class Runner:
                 return RUNNING
 
             return parallel
-        if isinstance(node, Inverter):
+        if isinstance(node, (Inverter, ForceSuccess, ForceFailure)):
             (k,) = kids
+            table = _DECORATOR_TABLE[type(node)]
 
-            def inverter() -> Status:
-                s = k()
-                if s is SUCCESS:
-                    return FAILURE
-                if s is FAILURE:
-                    return SUCCESS
-                return s
+            def decorator() -> Status:
+                return table[k()]
 
-            return inverter
-        if isinstance(node, ForceSuccess):
-            (k,) = kids
-
-            def force_success() -> Status:
-                s = k()
-                return RUNNING if s is RUNNING else SUCCESS
-
-            return force_success
-        if isinstance(node, ForceFailure):
-            (k,) = kids
-
-            def force_failure() -> Status:
-                s = k()
-                return RUNNING if s is RUNNING else FAILURE
-
-            return force_failure
+            return decorator
         if isinstance(node, (Repeat, Retry)):
             (k,) = kids
             target = node.n
-            # Repeat loops on SUCCESS, Retry on FAILURE; the other outcome ends at once.
             loop_on = SUCCESS if isinstance(node, Repeat) else FAILURE
-            count = [0]
+            count = self._memory[i]
 
             def counted() -> Status:
-                stamp[i] = tick_no[0]
+                stamp[i] = ns["T"]  # type: ignore[assignment]
                 while True:
                     s = k()
                     if s is RUNNING:
-                        runner._running_append(i)
+                        ns["app"](i)  # type: ignore[operator]
                         return s
                     if s is not loop_on:
                         count[0] = 0
@@ -275,80 +333,148 @@ class Runner:
                         count[0] = 0
                         return s
 
-            def clear_count() -> None:
-                count[0] = 0
-
-            self._halt_fns[i] = clear_count
-            self._clear_fns.append(clear_count)
             return counted
         raise TypeError(f"unknown node kind {type(node).__name__}")
 
-    def _compile_leaf(
-        self, i: int, node: Leaf, leaves: Mapping[str, LeafFn]
-    ) -> Callable[[], Status]:
-        name = node.name
-        try:
-            fn = leaves[name]
-        except KeyError:
-            raise TreeError(
-                f"no callable for leaf {name!r}: {did_you_mean(name, leaves.keys())}",
-                source="runner",
-            ) from None
-        if not callable(fn):
-            raise TypeError(f"leaf {name!r} maps to {fn!r}, which is not callable")
 
-        def bad(r: object) -> Status:
-            if name in self._conditions and r is RUNNING:
-                raise ConditionRunningError(
-                    f"condition {name!r} returned RUNNING; conditions must return "
-                    "SUCCESS/FAILURE (or True/False)")
-            raise LeafResultError(
-                f"leaf {name!r} returned {r!r}; expected a Status or a bool")
+_CONDITION, _ACTION, _HALTABLE = 1, 2, 3
 
-        if name in self._conditions:
+_DECORATOR_TABLE: dict[type[Node], dict[Status, Status]] = {
+    Inverter: {SUCCESS: FAILURE, FAILURE: SUCCESS, RUNNING: RUNNING},
+    ForceSuccess: {SUCCESS: SUCCESS, FAILURE: SUCCESS, RUNNING: RUNNING},
+    ForceFailure: {SUCCESS: FAILURE, FAILURE: FAILURE, RUNNING: RUNNING},
+}
 
-            def condition() -> Status:
-                r = fn()
-                if r is True or r is SUCCESS:
-                    return SUCCESS
-                if r is False or r is FAILURE:
-                    return FAILURE
-                return bad(r)
 
-            return condition
+def _clearer(mem: list[int]) -> Callable[[], None]:
+    def clear() -> None:
+        mem[0] = 0
 
-        halt = getattr(fn, "halt", None)
-        if halt is None:
+    return clear
 
-            def action() -> Status:
-                r = fn()
-                if r is SUCCESS or r is FAILURE or r is RUNNING:
-                    return r
-                if r is True:
-                    return SUCCESS
-                if r is False:
-                    return FAILURE
-                return bad(r)
 
-            return action
+# -- code generation (fast path) ------------------------------------------------------------
 
-        stamp, tick_no = self._stamp, self._tick_no
-        runner = self
-        self._halt_fns[i] = halt
 
-        def haltable_action() -> Status:
-            stamp[i] = tick_no[0]
-            r = fn()
-            if r is RUNNING:
-                runner._running_append(i)
-                return r
-            if r is SUCCESS or r is FAILURE:
-                return r
-            if r is True:
-                return SUCCESS
-            if r is False:
-                return FAILURE
-            return bad(r)
+def _leaf_lines(i: int, kind: int) -> list[str]:
+    """Statements that tick leaf ``i`` and leave its Status in ``r``."""
+    if kind == _CONDITION:
+        return [
+            f"r = f{i}()",
+            "if r is True or r is SUCCESS: r = SUCCESS",
+            "elif r is False or r is FAILURE: r = FAILURE",
+            f"else: r = norm{i}(r)",
+        ]
+    if kind == _HALTABLE:
+        return [
+            f"st[{i}] = T",
+            f"r = f{i}()",
+            f"if r is RUNNING: app({i})",
+            f"elif r is not SUCCESS and r is not FAILURE: r = norm{i}(r)",
+        ]
+    return [
+        f"r = f{i}()",
+        f"if r is not SUCCESS and r is not FAILURE and r is not RUNNING: r = norm{i}(r)",
+    ]
 
-        return haltable_action
 
+@functools.lru_cache(maxsize=4096)
+def _generated_code(tree: Node, kinds: tuple[int, ...]) -> CodeType:
+    """Python code defining ``root()`` for ``tree``: one function per inner node, leaves
+    inlined. ``kinds[i]`` tells how leaf ``i`` (preorder) is ticked. Pure, hence cached."""
+    nodes = list(iter_preorder(tree))
+    pos = 0
+    # preorder indices of every node's children
+    child_index: list[list[int]] = [[] for _ in nodes]
+
+    def number(node: Node) -> int:
+        nonlocal pos
+        i = pos
+        pos += 1
+        child_index[i] = [number(c) for c in node.children]
+        return i
+
+    number(tree)
+    out: list[str] = []
+
+    def child(j: int, pad: str) -> list[str]:
+        if isinstance(nodes[j], Leaf):
+            return [pad + line for line in _leaf_lines(j, kinds[j])]
+        return [f"{pad}r = n{j}()"]
+
+    for i, node in enumerate(nodes):
+        if isinstance(node, Leaf) and i != 0:
+            continue
+        kids = child_index[i]
+        body: list[str] = []
+        if isinstance(node, Leaf):
+            body += child(i, "    ")
+            body.append("    return r")
+        elif isinstance(node, (Sequence, Fallback)):
+            go_on = "SUCCESS" if isinstance(node, Sequence) else "FAILURE"
+            for j in kids[:-1]:
+                body += child(j, "    ")
+                body.append(f"    if r is not {go_on}: return r")
+            body += child(kids[-1], "    ")
+            body.append("    return r")
+        elif isinstance(node, (SequenceMem, FallbackMem)):
+            go_on = "SUCCESS" if isinstance(node, SequenceMem) else "FAILURE"
+            body += [f"    st[{i}] = T", f"    j = m{i}[0]"]
+            for pos_, j in enumerate(kids):
+                body.append(f"    if j <= {pos_}:")
+                body += child(j, "        ")
+                body += [
+                    "        if r is RUNNING:",
+                    f"            m{i}[0] = {pos_}",
+                    f"            app({i})",
+                    "            return r",
+                    f"        if r is not {go_on}:",
+                    f"            m{i}[0] = 0",
+                    "            return r",
+                ]
+            body += [f"    m{i}[0] = 0", f"    return {go_on}"]
+        elif isinstance(node, Parallel):
+            body.append("    ok = bad = 0")
+            for j in kids:
+                body += child(j, "    ")
+                body += ["    if r is SUCCESS: ok += 1", "    elif r is FAILURE: bad += 1"]
+            body += [
+                f"    if ok >= {node.threshold}: return SUCCESS",
+                f"    if bad > {len(kids) - node.threshold}: return FAILURE",
+                "    return RUNNING",
+            ]
+        elif isinstance(node, Inverter):
+            body += child(kids[0], "    ")
+            body += [
+                "    if r is SUCCESS: return FAILURE",
+                "    if r is FAILURE: return SUCCESS",
+                "    return r",
+            ]
+        elif isinstance(node, ForceSuccess):
+            body += child(kids[0], "    ")
+            body.append("    return r if r is RUNNING else SUCCESS")
+        elif isinstance(node, ForceFailure):
+            body += child(kids[0], "    ")
+            body.append("    return r if r is RUNNING else FAILURE")
+        elif isinstance(node, (Repeat, Retry)):
+            loop_on = "SUCCESS" if isinstance(node, Repeat) else "FAILURE"
+            body += [f"    st[{i}] = T", "    while True:"]
+            body += child(kids[0], "        ")
+            body += [
+                "        if r is RUNNING:",
+                f"            app({i})",
+                "            return r",
+                f"        if r is not {loop_on}:",
+                f"            m{i}[0] = 0",
+                "            return r",
+                f"        m{i}[0] += 1",
+                f"        if m{i}[0] >= {node.n}:",
+                f"            m{i}[0] = 0",
+                "            return r",
+            ]
+        else:
+            raise TypeError(f"unknown node kind {type(node).__name__}")
+        out.append(f"def n{i}():")
+        out += body
+    out.append("root = n0")
+    return compile("\n".join(out) + "\n", f"<bt.Runner tree of {len(nodes)} nodes>", "exec")

@@ -19,6 +19,7 @@ from evobt.bt.nodes import (
     COUNTED_KINDS,
     DECORATOR_KINDS,
     KIND_BY_KEYWORD,
+    LEAF_NAME,
     Leaf,
     Node,
     Parallel,
@@ -26,7 +27,9 @@ from evobt.bt.nodes import (
 from evobt.bt.vocabulary import Vocabulary
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_\-.:/<>=+%]*\Z")
+_NAME = LEAF_NAME
+#: deepest nesting the parser accepts (deeper text is an error, not a RecursionError)
+MAX_NESTING = 200
 _INT = re.compile(r"[0-9]+\Z")
 
 
@@ -46,15 +49,14 @@ def _tokens(text: str, source: str) -> list[tuple[str, int, int]]:
     return out
 
 
-def parse(
-    text: str, vocabulary: Vocabulary | None = None, *, source: str = "<text>"
-) -> Node:
+def parse(text: str, vocabulary: Vocabulary | None = None, *, source: str = "<text>") -> Node:
     """Parse one tree from its text. With a ``vocabulary``, unknown leaf names are errors that
     list the closest valid names. Raises :class:`TreeError` with line and column."""
     toks = _tokens(text, source)
     if not toks:
-        raise TreeError("empty text: expected a tree such as '(-> a b)'", source=source, line=1,
-                        column=1)
+        raise TreeError(
+            "empty text: expected a tree such as '(-> a b)'", source=source, line=1, column=1
+        )
     pos = 0
 
     def err(msg: str, i: int) -> TreeError:
@@ -73,7 +75,7 @@ def parse(
             raise err(f"expected {what} (a positive integer), found {tok!r}", i)
         return int(tok)
 
-    def node(i: int) -> tuple[Node, int]:
+    def node(i: int, level: int) -> tuple[Node, int]:
         if i >= len(toks):
             raise err("unexpected end of text: expected a leaf name or '('", i)
         tok, line, col = toks[i]
@@ -85,23 +87,31 @@ def parse(
             if not _NAME.match(tok):
                 raise err(
                     f"invalid leaf name {tok!r}: expected letters, digits and _ - . : / < > = + %,"
-                    " not starting with a digit", i)
+                    " not starting with a digit",
+                    i,
+                )
             if vocabulary is not None and tok not in vocabulary:
                 raise UnknownLeafError(
                     f"unknown leaf {tok!r}: {did_you_mean(tok, vocabulary.names)}",
-                    source=source, line=line, column=col)
+                    source=source,
+                    line=line,
+                    column=col,
+                )
             return Leaf(tok), i + 1
         open_i = i
+        if level > MAX_NESTING:
+            raise err(f"trees nested deeper than {MAX_NESTING} levels are not supported", i)
         i += 1
         if i >= len(toks):
-            raise err("unexpected end of text after '(': expected a keyword such as '->' or '?'",
-                      i)
+            raise err("unexpected end of text after '(': expected a keyword such as '->' or '?'", i)
         kw = toks[i][0]
         kind = KIND_BY_KEYWORD.get(kw)
         if kind is None:
             raise err(
                 f"unknown node keyword {kw!r}: expected one of "
-                + ", ".join(repr(k) for k in KIND_BY_KEYWORD), i)
+                + ", ".join(repr(k) for k in KIND_BY_KEYWORD),
+                i,
+            )
         i += 1
         param = None
         if kind is Parallel:
@@ -113,11 +123,14 @@ def parse(
         children: list[Node] = []
         while True:
             if i >= len(toks):
-                raise err(f"unexpected end of text: '(' opened at line {toks[open_i][1]} column "
-                          f"{toks[open_i][2]} is never closed; expected ')'", i)
+                raise err(
+                    f"unexpected end of text: '(' opened at line {toks[open_i][1]} column "
+                    f"{toks[open_i][2]} is never closed; expected ')'",
+                    i,
+                )
             if toks[i][0] == ")":
                 break
-            child, i = node(i)
+            child, i = node(i, level + 1)
             children.append(child)
         close_i = i
         i += 1
@@ -136,10 +149,9 @@ def parse(
         except ValueError as e:
             raise err(str(e), close_i) from None
 
-    tree, pos = node(0)
+    tree, pos = node(0, 1)
     if pos != len(toks):
-        raise err(f"unexpected {toks[pos][0]!r} after the end of the tree: expected one tree",
-                  pos)
+        raise err(f"unexpected {toks[pos][0]!r} after the end of the tree: expected one tree", pos)
     return tree
 
 
