@@ -154,11 +154,7 @@ class Runner:
         elif self.last_halted:
             self.last_halted = []
         running = self._running
-        if running:
-            self._prev_running = running
-            self._running = running = []
-            ns["app"] = running.append
-        elif prev:
+        if running or prev:
             self._prev_running = running
             self._running = running = []
             ns["app"] = running.append
