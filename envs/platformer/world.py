@@ -1,0 +1,324 @@
+"""The platformer's physics: a pymunk 7 space built from a :class:`Level`, stepped one control
+period at a time.
+
+Design choices (they matter for speed and exactness):
+
+* The solver mode is set to ``pymunk.SolverMode.BASELINE`` explicitly and the step is fixed.
+* Nothing in Python runs per physics step in the common case: controls are applied once per
+  control period as bounded velocity *impulses* (never by overwriting the velocity every
+  step, which tunnels through walls), then ``space.step`` runs ``steps_per_tick`` times.
+  Python callbacks fire only when a player/enemy contact *begins* (a stomp or a death).
+* Every shape is frictionless; walking speeds come from the impulses, so the player never
+  sticks to walls in the air and enemies keep their speed.
+* Static geometry is the tile map merged into rectangles (maximal horizontal runs, merged
+  vertically), so a 100-tile level has a few dozen static shapes.
+* Fireballs are not pymunk bodies: they fly straight and are swept against the tile map and
+  the enemy boxes once per control period (exact for straight flight, and cheap).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pymunk
+
+from evobt.envs.platformer.level import Level, PhysicsParams
+
+PLAYER_TYPE = 1
+ENEMY_TYPE = 2
+FALL_LIMIT = -1.0  #: the player dies when its centre falls below this height (tiles)
+SPAWN_AHEAD = 14.0  #: enemies wake when the player is this close (tiles), like "on screen"
+ENEMY_FALL_LIMIT = -3.0
+
+
+class Enemy:
+    """A live Goomba-like enemy: its body, speed (tiles/s) and current direction."""
+
+    __slots__ = ("body", "shape", "speed", "direction", "alive", "moved")
+
+    def __init__(self, body: pymunk.Body, shape: pymunk.Shape, speed: float, direction: int):
+        self.body = body
+        self.shape = shape
+        self.speed = speed
+        self.direction = direction
+        self.alive = True
+        self.moved = False
+
+
+def merge_rectangles(level: Level) -> list[tuple[int, int, int, int]]:
+    """Solid tiles as rectangles ``(x0, y0, x1, y1)`` in tiles (exclusive ends): maximal
+    horizontal runs per row, stacked runs with the same extent merged vertically."""
+    open_rects: dict[tuple[int, int], list[int]] = {}
+    done: list[tuple[int, int, int, int]] = []
+    for row in range(level.height):
+        text = level.rows[level.height - 1 - row]
+        runs = []
+        col = 0
+        w = len(text)
+        while col < w:
+            if text[col] != ".":
+                start = col
+                while col < w and text[col] != ".":
+                    col += 1
+                runs.append((start, col))
+            else:
+                col += 1
+        still: dict[tuple[int, int], list[int]] = {}
+        for run in runs:
+            rect = open_rects.pop(run, None)
+            if rect is None:
+                rect = [run[0], row, run[1], row + 1]
+            else:
+                rect[3] = row + 1
+            still[run] = rect
+        done.extend(tuple(r) for r in open_rects.values())  # type: ignore[misc]
+        open_rects = still
+    done.extend(tuple(r) for r in open_rects.values())  # type: ignore[misc]
+    done.sort(key=lambda r: (r[1], r[0]))
+    return done
+
+
+class World:
+    """One episode's physical state. Build a new World to reset (bit-identical replays).
+
+    Args:
+        level: the level to build.
+        params: physical constants.
+        dt: the fixed physics step (s).
+        steps_per_tick: physics steps per control period.
+        iterations: solver iterations per step.
+    """
+
+    def __init__(
+        self,
+        level: Level,
+        params: PhysicsParams,
+        dt: float,
+        steps_per_tick: int,
+        iterations: int = 6,
+    ) -> None:
+        self.level = level
+        self.p = params
+        self.dt = dt
+        self.steps_per_tick = steps_per_tick
+        self.tick_dt = dt * steps_per_tick
+        space = pymunk.Space()
+        space.solver_mode = pymunk.SolverMode.BASELINE
+        space.iterations = iterations
+        space.gravity = (0.0, -params.gravity)
+        space.collision_slop = 0.01
+        self.space = space
+
+        static = space.static_body
+        shapes = []
+        for x0, y0, x1, y1 in merge_rectangles(level):
+            box = pymunk.Poly(static, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+            box.friction = 0.0
+            shapes.append(box)
+        wall = pymunk.Segment(static, (0.0, -5.0), (0.0, level.height + 20.0), 0.0)
+        wall.friction = 0.0
+        shapes.append(wall)
+        space.add(*shapes)
+
+        pw, ph = params.player_width, params.player_height
+        r = 0.05
+        body = pymunk.Body(1.0, math.inf)
+        sc, sr = level.start
+        body.position = (sc + 0.5, sr + ph / 2 + 0.001)
+        shape = pymunk.Poly.create_box(body, (pw - 2 * r, ph - 2 * r), radius=r)
+        shape.friction = 0.0
+        shape.collision_type = PLAYER_TYPE
+        space.add(body, shape)
+        self.player = body
+        self.player_shape = shape
+
+        self.pending = list(level.enemies)  # sorted by column (Level.from_ascii/generator)
+        self.pending.sort(key=lambda e: (e.col, e.row))
+        self.enemies: list[Enemy] = []
+        self._enemy_of: dict[pymunk.Shape, Enemy] = {}
+        self.fireballs: list[list[float]] = []  # [x, y, direction, distance flown]
+        self.facing = 1
+        self.shoot_ready_at = 0.0
+
+        self.time = 0.0
+        self.physics_steps = 0
+        self.ticks = 0
+        self.dead = False
+        self.fell = False
+        self.completed = False
+        self.kills = 0
+        self.stomps = 0
+        self.fire_kills = 0
+        self.on_ground = False
+        self.start_x = body.position.x
+        self.max_x = self.start_x
+        self.flag_x = float(level.flag_col)
+        self._stomped: list[Enemy] = []
+        space.on_collision(PLAYER_TYPE, ENEMY_TYPE, begin=self._player_meets_enemy)
+        self._spawn_enemies()
+        self._update_ground()
+
+    # -- contact callbacks ------------------------------------------------------------
+
+    def _player_meets_enemy(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object):
+        # Player and enemy never push each other; the contact is a stomp or a death.
+        arbiter.process_collision = False
+        enemy = self._enemy_of.get(arbiter.shapes[1])
+        if enemy is None or not enemy.alive or self.dead:
+            return
+        pb = self.player
+        feet = pb.position.y - 0.5 * self.p.player_height
+        if feet > enemy.body.position.y and pb.velocity.y - enemy.body.velocity.y < 0.5:
+            enemy.alive = False
+            self._stomped.append(enemy)
+            self.kills += 1
+            self.stomps += 1
+            bounce = math.sqrt(2.0 * self.p.gravity * self.p.stomp_bounce_height)
+            pb.velocity = (pb.velocity.x, bounce)
+        else:
+            self.dead = True
+
+    # -- enemies ----------------------------------------------------------------------
+
+    def _spawn_enemies(self) -> None:
+        horizon = self.player.position.x + SPAWN_AHEAD
+        pending = self.pending
+        es = self.p.enemy_size
+        while pending and pending[0].col < horizon:
+            spec = pending.pop(0)
+            body = pymunk.Body(1.0, math.inf)
+            body.position = (spec.col + 0.5, spec.row + es / 2 + 0.001)
+            shape = pymunk.Poly.create_box(body, (es - 0.1, es - 0.1), radius=0.05)
+            shape.friction = 0.0
+            shape.collision_type = ENEMY_TYPE
+            self.space.add(body, shape)
+            enemy = Enemy(body, shape, spec.speed, spec.direction)
+            self.enemies.append(enemy)
+            self._enemy_of[shape] = enemy
+
+    def _remove_enemy(self, enemy: Enemy) -> None:
+        enemy.alive = False
+        self.space.remove(enemy.body, enemy.shape)
+        del self._enemy_of[enemy.shape]
+        self.enemies.remove(enemy)
+
+    # -- the control period -----------------------------------------------------------
+
+    def can_shoot(self) -> bool:
+        return self.time >= self.shoot_ready_at and len(self.fireballs) < self.p.max_fireballs
+
+    def tick(self, move: float, jump: bool, shoot: bool) -> None:
+        """Simulate one control period: wanted horizontal speed ``move`` (tiles/s, signed;
+        0 = no input), ``jump`` (take off if on the ground), ``shoot`` (fire if allowed)."""
+        p = self.p
+        pb = self.player
+        vx, vy = pb.velocity
+        t = self.tick_dt
+        dvx = 0.0
+        if move != 0.0 or self.on_ground:
+            limit = (p.ground_accel if self.on_ground else p.air_accel) * t
+            dvx = move - vx
+            if dvx > limit:
+                dvx = limit
+            elif dvx < -limit:
+                dvx = -limit
+            if move > 0.0:
+                self.facing = 1
+            elif move < 0.0:
+                self.facing = -1
+        dvy = 0.0
+        if jump and self.on_ground:
+            dvy = p.jump_speed - vy
+            self.on_ground = False
+        if dvx != 0.0 or dvy != 0.0:
+            pb.apply_impulse_at_local_point((dvx, dvy))  # mass 1: impulse = velocity change
+        if shoot and self.can_shoot():
+            x, y = pb.position
+            self.fireballs.append([x + 0.5 * self.facing, y, float(self.facing), 0.0])
+            self.shoot_ready_at = self.time + p.fireball_cooldown
+
+        for e in self.enemies:
+            b = e.body
+            evx, evy = b.velocity
+            if e.moved and abs(evx) < 0.5 * e.speed:
+                e.direction = -e.direction  # blocked by a wall or another enemy: turn
+            e.moved = True
+            b.velocity = (e.direction * e.speed, evy)
+
+        step = self.space.step
+        dt = self.dt
+        for _ in range(self.steps_per_tick):
+            step(dt)
+        self.physics_steps += self.steps_per_tick
+        self.time += t
+        self.ticks += 1
+
+        if self._stomped:
+            for e in self._stomped:
+                self._remove_enemy(e)
+            self._stomped.clear()
+        if self.fireballs:
+            self._move_fireballs(t)
+        if self.enemies:
+            for e in [e for e in self.enemies if e.body.position.y < ENEMY_FALL_LIMIT]:
+                self._remove_enemy(e)
+        x, y = pb.position
+        if x > self.max_x:
+            self.max_x = x
+        if y < FALL_LIMIT:
+            self.dead = True
+            self.fell = True
+        if x >= self.flag_x and not self.dead:
+            self.completed = True
+        if self.pending:
+            self._spawn_enemies()
+        self._update_ground()
+
+    def _update_ground(self) -> None:
+        hit = []
+        self.player.each_arbiter(lambda a: hit.append(a.normal.y))
+        self.on_ground = any(ny < -0.7 for ny in hit)
+
+    def _move_fireballs(self, t: float) -> None:
+        """Sweep each fireball over this period's flight: it stops at the first solid tile or
+        kills the first enemy whose box it crosses."""
+        p = self.p
+        level = self.level
+        reach = 0.5 * p.enemy_size + 0.25
+        keep = []
+        for fb in self.fireballs:
+            x, y, d, flown = fb
+            nx = x + d * p.fireball_speed * t
+            lo, hi = (x, nx) if d > 0 else (nx, x)
+            row = math.floor(y)
+            wall_at = None
+            for col in range(math.floor(lo), math.floor(hi) + 1):
+                if level.is_solid(col, row):
+                    edge = float(col) if d > 0 else col + 1.0
+                    if lo - 1e-9 <= edge <= hi + 1e-9 or math.floor(x) == col:
+                        wall_at = (
+                            edge
+                            if wall_at is None
+                            else (min(wall_at, edge) if d > 0 else max(wall_at, edge))
+                        )
+            if wall_at is not None:
+                lo, hi = (x, wall_at) if d > 0 else (wall_at, x)
+            victim = None
+            best = math.inf
+            for e in self.enemies:
+                if not e.alive:
+                    continue
+                ex, ey = e.body.position
+                if abs(ey - y) <= reach and lo - reach <= ex <= hi + reach:
+                    dist = (ex - x) * d
+                    if dist < best:
+                        best, victim = dist, e
+            if victim is not None:
+                self.kills += 1
+                self.fire_kills += 1
+                self._remove_enemy(victim)
+                continue
+            flown += nx - x if d > 0 else x - nx
+            if wall_at is None and flown < p.fireball_range:
+                keep.append([nx, y, d, flown])
+        self.fireballs = keep
