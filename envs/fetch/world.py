@@ -1,0 +1,132 @@
+"""pymunk physics of the fetch room: a velocity-controlled robot, objects, a joint gripper.
+
+* Top-down, no gravity; ``SolverMode.BASELINE`` set explicitly; fixed step ``dt``.
+* The robot is a dynamic circle (5 kg, no rotation) pulled by a pivot joint towards a kinematic
+  *control body* whose velocity is the commanded velocity: a velocity controller whose force is
+  limited to :data:`DRIVE_FORCE`, so the solver stops it at walls (no tunnelling).
+* Objects are dynamic circles with floor friction (pivot and gear joints to the static body with
+  zero bias and a small maximum force), so the robot can push and knock them.
+* The gripper is a pivot joint (limited force) created by :meth:`World.grasp` between the robot
+  and an object near it; it pulls the object against the robot's rim in the direction it was
+  grasped from. A held object is lifted: it collides with nothing until :meth:`World.release`.
+* Walls and obstacles are static boxes; robot-wall contacts are counted in ``collisions``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pymunk
+from evobt.envs.fetch.layout import OBJECT_R, ROBOT_R, Layout
+from evobt.envs.fetch.navigation import Box
+
+ROBOT_MASS = 5.0
+DRIVE_FORCE = 40.0  # N: at most 8 m/s^2 for the robot
+OBJECT_MASS = 1.0
+FLOOR_FRICTION = 3.0  # N
+GRIP_FORCE = 40.0  # N
+HOLD_DIST = ROBOT_R + OBJECT_R + 0.01
+
+_ROBOT, _OBJECT, _WALL = 1, 2, 3
+_NOTHING = pymunk.ShapeFilter(categories=0, mask=0)
+_EVERYTHING = pymunk.ShapeFilter()
+
+
+class World:
+    """The physics of one episode, built from a :class:`Layout` (rebuild to reset)."""
+
+    def __init__(self, layout: Layout, dt: float) -> None:
+        self.dt = dt
+        self.collisions = 0
+        space = pymunk.Space()
+        space.solver_mode = pymunk.SolverMode.BASELINE
+        space.gravity = (0.0, 0.0)
+        space.iterations = 10
+        self.space = space
+        static = space.static_body
+        self.wall_shapes: list[pymunk.Shape] = []
+        for b in layout.walls:
+            self.add_box(b)
+
+        self.robot = pymunk.Body(ROBOT_MASS, math.inf)
+        self.robot.position = layout.robot
+        rshape = pymunk.Circle(self.robot, ROBOT_R)
+        rshape.friction = 0.3
+        rshape.collision_type = _ROBOT
+        self.control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self.control.position = layout.robot
+        drive = pymunk.PivotJoint(self.control, self.robot, (0, 0), (0, 0))
+        drive.max_bias = 0.0
+        drive.max_force = DRIVE_FORCE
+        space.add(self.robot, rshape, self.control, drive)
+
+        self.objects: list[pymunk.Body] = []
+        self.object_shapes: list[pymunk.Circle] = []
+        for p in layout.objects:
+            body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_circle(OBJECT_MASS, 0, OBJECT_R))
+            body.position = p
+            shape = pymunk.Circle(body, OBJECT_R)
+            shape.friction = 0.5
+            shape.collision_type = _OBJECT
+            slide = pymunk.PivotJoint(static, body, (0, 0), (0, 0))
+            slide.max_bias = 0.0
+            slide.max_force = FLOOR_FRICTION
+            spin = pymunk.GearJoint(static, body, 0.0, 1.0)
+            spin.max_bias = 0.0
+            spin.max_force = 0.2
+            space.add(body, shape, slide, spin)
+            self.objects.append(body)
+            self.object_shapes.append(shape)
+        self.held = -1
+        self._grip: pymunk.PivotJoint | None = None
+        self.grip_anchor = (0.0, 0.0)
+
+        def count(arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+            self.collisions += 1
+
+        space.on_collision(_ROBOT, _WALL, begin=count)
+
+    def add_box(self, b: Box) -> None:
+        """Add a static wall box (also used when an obstacle appears)."""
+        x0, x1, y0, y1 = b.cx - b.hw, b.cx + b.hw, b.cy - b.hh, b.cy + b.hh
+        shape = pymunk.Poly(self.space.static_body, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+        shape.friction = 0.3
+        shape.collision_type = _WALL
+        self.space.add(shape)
+        self.wall_shapes.append(shape)
+
+    def drive(self, vx: float, vy: float) -> None:
+        """Command the robot's velocity (m/s) for the next steps."""
+        self.control.velocity = (vx, vy)
+
+    def step(self, n: int) -> None:
+        """Advance ``n`` fixed physics steps."""
+        step, dt = self.space.step, self.dt
+        for _ in range(n):
+            step(dt)
+
+    def grasp(self, i: int) -> None:
+        """Close the gripper on object ``i`` (which must be near; the caller checks)."""
+        if self.held >= 0:
+            return
+        body = self.objects[i]
+        rx, ry = self.robot.position
+        ox, oy = body.position
+        d = math.hypot(ox - rx, oy - ry) or 1.0
+        self.grip_anchor = ((ox - rx) / d * HOLD_DIST, (oy - ry) / d * HOLD_DIST)
+        joint = pymunk.PivotJoint(self.robot, body, self.grip_anchor, (0, 0))
+        joint.max_force = GRIP_FORCE
+        joint.max_bias = 3.0
+        self.object_shapes[i].filter = _NOTHING
+        self.space.add(joint)
+        self._grip = joint
+        self.held = i
+
+    def release(self) -> None:
+        """Open the gripper (place, or a slip); the object collides again."""
+        if self.held < 0:
+            return
+        self.space.remove(self._grip)
+        self.object_shapes[self.held].filter = _EVERYTHING
+        self._grip = None
+        self.held = -1
