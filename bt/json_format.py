@@ -1,0 +1,177 @@
+"""JSON form of a tree: nested dicts with a ``"type"`` key naming the node kind.
+
+=================  =====================================================================
+kind               dict
+=================  =====================================================================
+leaf               ``{"type": "Leaf", "name": "door_open"}``
+composites         ``{"type": "Sequence" | "Fallback" | "SequenceMem" | "FallbackMem",
+                   "children": [...]}``
+parallel           ``{"type": "Parallel", "threshold": 2, "children": [...]}``
+decorators         ``{"type": "Inverter" | "ForceSuccess" | "ForceFailure", "child": {...}}``
+counted            ``{"type": "Repeat" | "Retry", "n": 3, "child": {...}}``
+=================  =====================================================================
+
+``from_dict(to_dict(t)) == t`` and ``from_json(to_json(t)) == t``. Errors are
+:class:`TreeError` naming the JSON path (``$.children[1].type``) and, for JSON syntax errors,
+line and column.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from evobt.bt.errors import TreeError, UnknownLeafError, did_you_mean
+from evobt.bt.nodes import (
+    COMPOSITE_KINDS,
+    COUNTED_KINDS,
+    DECORATOR_KINDS,
+    Leaf,
+    Node,
+    Parallel,
+)
+from evobt.bt.vocabulary import Vocabulary
+
+_KINDS: dict[str, type[Node]] = {
+    k.__name__: k for k in (Leaf, *COMPOSITE_KINDS, Parallel, *DECORATOR_KINDS, *COUNTED_KINDS)
+}
+_KEYS: dict[type[Node], tuple[str, ...]] = {
+    Leaf: ("type", "name"),
+    Parallel: ("type", "threshold", "children"),
+    **{k: ("type", "children") for k in COMPOSITE_KINDS},
+    **{k: ("type", "child") for k in DECORATOR_KINDS},
+    **{k: ("type", "n", "child") for k in COUNTED_KINDS},
+}
+
+
+def to_dict(tree: Node) -> dict[str, Any]:
+    """The dict form of ``tree`` (JSON-serialisable)."""
+    if isinstance(tree, Leaf):
+        return {"type": "Leaf", "name": tree.name}
+    kind = type(tree)
+    if kind in COMPOSITE_KINDS:
+        return {"type": kind.__name__, "children": [to_dict(c) for c in tree.children]}
+    if isinstance(tree, Parallel):
+        return {
+            "type": "Parallel",
+            "threshold": tree.threshold,
+            "children": [to_dict(c) for c in tree.children],
+        }
+    if kind in DECORATOR_KINDS:
+        return {"type": kind.__name__, "child": to_dict(tree.children[0])}
+    if kind in COUNTED_KINDS:
+        return {"type": kind.__name__, "n": tree.n, "child": to_dict(tree.children[0])}  # type: ignore[attr-defined]
+    raise TypeError(f"unknown node kind {kind.__name__}")
+
+
+def to_json(tree: Node, indent: int | None = 2) -> str:
+    """JSON text of :func:`to_dict` (keys in a fixed order; ``indent=None`` for one line)."""
+    return json.dumps(to_dict(tree), indent=indent)
+
+
+def from_dict(
+    data: Any, vocabulary: Vocabulary | None = None, *, source: str = "<json>", path: str = "$"
+) -> Node:
+    """Build a tree from its dict form. Raises :class:`TreeError` naming the JSON path."""
+
+    def fail(msg: str, at: str) -> TreeError:
+        return TreeError(f"at {at}: {msg}", source=source)
+
+    def build(d: Any, at: str, level: int) -> Node:
+        if level > 200:
+            raise fail("trees nested deeper than 200 levels are not supported", at)
+        if not isinstance(d, dict):
+            raise fail(f"expected an object with a 'type' key, found {_json_type(d)}", at)
+        if "type" not in d:
+            raise fail(f"missing key 'type': expected one of {', '.join(_KINDS)}", at)
+        type_name = d["type"]
+        kind = _KINDS.get(type_name) if isinstance(type_name, str) else None
+        if kind is None:
+            raise fail(
+                f"unknown node type {type_name!r}: expected one of {', '.join(_KINDS)}",
+                at + ".type",
+            )
+        allowed = _KEYS[kind]
+        for key in d:
+            if key not in allowed:
+                raise fail(
+                    f"unexpected key {key!r} for a {type_name}: allowed keys are "
+                    + ", ".join(repr(k) for k in allowed),
+                    at,
+                )
+        for key in allowed:
+            if key not in d:
+                raise fail(f"a {type_name} needs the key {key!r}", at)
+        try:
+            if kind is Leaf:
+                name = d["name"]
+                if not isinstance(name, str):
+                    raise fail(
+                        f"leaf name must be a string, found {_json_type(name)}", at + ".name"
+                    )
+                if vocabulary is not None and name not in vocabulary:
+                    raise UnknownLeafError(
+                        f"at {at}.name: unknown leaf {name!r}: "
+                        f"{did_you_mean(name, vocabulary.names)}",
+                        source=source,
+                    )
+                return Leaf(name)
+            if "children" in allowed:
+                kids = d["children"]
+                if not isinstance(kids, list) or not kids:
+                    raise fail(
+                        f"'children' must be a non-empty list, found {_json_type(kids)}",
+                        at + ".children",
+                    )
+                children = tuple(
+                    build(c, f"{at}.children[{j}]", level + 1) for j, c in enumerate(kids)
+                )
+                if kind is Parallel:
+                    k = d["threshold"]
+                    if not isinstance(k, int) or isinstance(k, bool):
+                        raise fail(
+                            f"'threshold' must be an integer, found {_json_type(k)}",
+                            at + ".threshold",
+                        )
+                    return Parallel(k, children)
+                return kind(children)  # type: ignore[call-arg]
+            child = build(d["child"], at + ".child", level + 1)
+            if "n" in allowed:
+                n = d["n"]
+                if not isinstance(n, int) or isinstance(n, bool):
+                    raise fail(f"'n' must be an integer, found {_json_type(n)}", at + ".n")
+                return kind(n, child)  # type: ignore[call-arg]
+            return kind(child)  # type: ignore[call-arg]
+        except (ValueError, TypeError) as e:
+            if isinstance(e, TreeError):
+                raise
+            raise fail(str(e), at) from None
+
+    return build(data, path, 1)
+
+
+def from_json(text: str, vocabulary: Vocabulary | None = None, *, source: str = "<json>") -> Node:
+    """Parse JSON text made by :func:`to_json`. Raises :class:`TreeError`."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise TreeError(
+            f"invalid JSON: {e.msg}", source=source, line=e.lineno, column=e.colno
+        ) from None
+    except RecursionError:
+        raise TreeError("JSON nested too deeply", source=source) from None
+    return from_dict(data, vocabulary, source=source)
+
+
+def _json_type(v: Any) -> str:
+    if v is None:
+        return "null"
+    if isinstance(v, bool):
+        return f"boolean {str(v).lower()}"
+    if isinstance(v, (int, float)):
+        return f"number {v!r}"
+    if isinstance(v, str):
+        return f"string {v!r}"
+    if isinstance(v, list):
+        return "a list"
+    return "an object"
