@@ -83,7 +83,42 @@ _TAG_KIND: dict[str, type[Node]] = {
 }
 #: BT.CPP v4 built-ins that evobt has no kind for (importing them is an error)
 _UNSUPPORTED = frozenset(
-    ["SequenceWithMemory", "ParallelAll", "IfThenElse", "WhileDoElse", "Switch2", "Switch3", "Switch4", "Switch5", "Switch6", "Timeout", "Delay", "KeepRunningUntilFailure", "RunOnce", "Precondition", "SubTree", "Script", "ScriptCondition", "AlwaysSuccess", "AlwaysFailure", "SetBlackboard", "Sleep", "LoopInt", "LoopDouble", "LoopString", "LoopBool", "WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate", "EntryUpdated", "UnsetBlackboard", "TestNode", "BehaviorTree", "TreeNodesModel", "root"]
+    (
+        "SequenceWithMemory",
+        "ParallelAll",
+        "IfThenElse",
+        "WhileDoElse",
+        "Switch2",
+        "Switch3",
+        "Switch4",
+        "Switch5",
+        "Switch6",
+        "Timeout",
+        "Delay",
+        "KeepRunningUntilFailure",
+        "RunOnce",
+        "Precondition",
+        "SubTree",
+        "Script",
+        "ScriptCondition",
+        "AlwaysSuccess",
+        "AlwaysFailure",
+        "SetBlackboard",
+        "Sleep",
+        "LoopInt",
+        "LoopDouble",
+        "LoopString",
+        "LoopBool",
+        "WasEntryUpdated",
+        "SkipUnlessUpdated",
+        "WaitValueUpdate",
+        "EntryUpdated",
+        "UnsetBlackboard",
+        "TestNode",
+        "BehaviorTree",
+        "TreeNodesModel",
+        "root",
+    )
 )
 _XML_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_\-.]*\Z")
 
