@@ -1,0 +1,105 @@
+import json
+import subprocess
+import sys
+
+import pytest
+from evobt.evo.cli import main
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "evobt.evo.cli", *args], capture_output=True, text=True, timeout=120
+    )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["show", "(-> a (? b c)"], "1:14: unexpected end of text"),
+        (["show", "(-> a"], "never closed"),
+        (["run", "no_such.toml"], "no such config file"),
+        (["vocab", "fetchh"], "did you mean 'fetch'"),
+        (["resume", "no_such_dir"], "no such run folder"),
+    ],
+)
+def test_bad_input_gives_one_clear_line_and_no_traceback(args, message, capsys):
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert message in err
+    assert "Traceback" not in err
+
+
+def test_bad_config_key_is_reported_by_the_console_script(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[env]\nname = "toy_env:ToyEnv"\n[selection]\ntournament = 3\n')
+    proc = run_cli("run", str(cfg), "--out", str(tmp_path / "r"))
+    assert proc.returncode == 2
+    assert "unknown key 'selection.tournament'" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert not (tmp_path / "r").exists(), "no run folder for a config that cannot run"
+
+
+def test_run_then_resume_from_the_command_line(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(
+        'seed = 2\ngenerations = 2\n[env]\nname = "toy_env:ToyEnv"\n'
+        '[population]\nsize = 8\n[evaluation]\nbackend = "serial"\n'
+        "test_episodes = 1\ntrain_episodes = 1\n"
+    )
+    out = tmp_path / "r"
+    proc = run_cli("run", str(cfg), "--out", str(out), "-q")
+    assert proc.returncode == 0, proc.stderr
+    assert "Results in" in proc.stderr
+    proc = run_cli("resume", str(out), "--generations", "4", "-q")
+    assert proc.returncode == 0, proc.stderr
+    assert len((out / "log.csv").read_text().strip().splitlines()) == 1 + 5
+    proc = run_cli("run", str(cfg), "--out", str(out))
+    assert proc.returncode == 2 and "evobt resume" in proc.stderr
+
+
+def test_failed_evaluation_exits_1_and_says_where_the_tree_is(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(
+        'generations = 3\n[env]\nname = "toy_env:ToyEnv"\nfail_on = "jump"\n'
+        '[population]\nsize = 40\n[evaluation]\nbackend = "serial"\n'
+    )
+    proc = run_cli("run", str(cfg), "--out", str(tmp_path / "r"), "-q")
+    assert proc.returncode == 1
+    assert "jump exploded" in proc.stderr and "failed_tree.bt" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_vocab_json_lists_conditions_and_actions(capsys):
+    assert main(["vocab", "toy_env:ToyEnv", "--json"]) == 0
+    vocab = json.loads(capsys.readouterr().out)
+    assert vocab["conditions"][0] == "at_goal" and "move" in vocab["actions"]
+
+
+def test_eval_json_has_the_shared_keys(capsys):
+    assert (
+        main(
+            [
+                "eval",
+                "(-> get_key open_door move)",
+                "--env",
+                "toy_env:ToyEnv",
+                "--episodes",
+                "3",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    out = json.loads(capsys.readouterr().out)
+    for key in ("fitness", "success_rate", "episodes", "steps", "seconds"):
+        assert key in out
+    assert out["episodes"] == 3
+
+
+def test_plan_prints_the_backward_chained_tree(capsys):
+    assert main(["plan", "toy_env:ToyEnv", "--format", "text"]) == 0
+    assert capsys.readouterr().out.strip() == (
+        "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))"
+    )
+    assert main(["plan", "toy_env:ToyEnv", "--goal", "at_gaol"]) == 2
+    assert "did you mean 'at_goal'" in capsys.readouterr().err

@@ -1,0 +1,71 @@
+import tomllib
+
+import pytest
+from evobt.evo.config import ConfigError, apply_override, defaults, load_config, resolve, to_toml
+
+
+def test_unknown_key_is_named_with_the_closest_valid_key(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text("[population]\nsise = 10\n")
+    with pytest.raises(ConfigError, match=r"c\.toml.*'population\.sise'.*'size'"):
+        load_config(f)
+
+
+@pytest.mark.parametrize(
+    ("raw", "message"),
+    [
+        ({"population": {"size": "ten"}}, r"'population.size' = 'ten': expected an integer"),
+        ({"seed": -1}, r"'seed' = -1: expected an integer >= 0"),
+        ({"variation": {"crossover_prob": 1.5}}, r"crossover_prob' = 1.5: expected a number"),
+        ({"evaluation": {"backend": "ray"}}, r"'evaluation.backend' = 'ray'"),
+        ({"population": {"keep_planned": 1}}, r"keep_planned' = 1: expected true or false"),
+        ({"population": 3}, r"'population' must be a table"),
+    ],
+)
+def test_wrong_types_and_impossible_values_name_key_value_and_expectation(raw, message):
+    with pytest.raises(ConfigError, match=message):
+        resolve(raw)
+
+
+def test_inconsistent_values_are_explained():
+    with pytest.raises(ConfigError, match="elites = 8 must be smaller than population.size"):
+        resolve({"population": {"size": 8}, "selection": {"elites": 8}})
+    with pytest.raises(ConfigError, match="multiple of 4"):
+        resolve({"population": {"size": 10}, "selection": {"mode": "nsga2"}})
+
+
+def test_set_overrides_any_key_with_toml_values():
+    cfg = defaults()
+    apply_override(cfg, "population.size=60")
+    apply_override(cfg, "env.scenario=battery")
+    apply_override(cfg, "variation.mutation_weights.hoist=0.5")
+    assert cfg["population"]["size"] == 60
+    assert cfg["env"]["scenario"] == "battery"
+    assert cfg["variation"]["mutation_weights"]["hoist"] == 0.5
+    with pytest.raises(ConfigError, match="expected key=value"):
+        apply_override(cfg, "population.size")
+
+
+def test_override_is_validated_like_the_file(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text("seed = 1\n")
+    with pytest.raises(ConfigError, match="with --set.*'population.size' = 'big'"):
+        load_config(f, ["population.size=big"])
+
+
+def test_resolved_config_round_trips_through_toml():
+    cfg = resolve({"env": {"name": "fetch", "scenario": "battery", "weights": {"success": 2.0}}})
+    assert resolve(tomllib.loads(to_toml(cfg))) == cfg
+
+
+def test_invalid_toml_names_the_file(tmp_path):
+    f = tmp_path / "bad.toml"
+    f.write_text("seed = = 1\n")
+    with pytest.raises(ConfigError, match=r"bad\.toml: invalid TOML.*line 1"):
+        load_config(f)
+
+
+def test_run_name_defaults_to_the_config_file_name(tmp_path):
+    f = tmp_path / "my_study.toml"
+    f.write_text("")
+    assert load_config(f)["name"] == "my_study"

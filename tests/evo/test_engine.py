@@ -1,0 +1,164 @@
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from evobt.bt import parse
+from evobt.evo import runfolder
+from evobt.evo.checkpoint import load_checkpoint
+from evobt.evo.engine import Evolution
+from evobt.evo.evaluation import EvaluationError
+
+from .helpers import log_without_time, run_toy, toy_config
+
+
+def test_run_folder_holds_config_log_best_tree_hall_of_fame_and_checkpoint(tmp_path):
+    d = run_toy(tmp_path)
+    for name in ("config.toml", "log.csv", "best.bt", "hall_of_fame.csv", "checkpoint.pkl"):
+        assert (d / name).is_file(), name
+    rows = runfolder.read_log(d)
+    assert [r["generation"] for r in rows] == [0, 1, 2, 3, 4]
+    parse((d / "best.bt").read_text())  # the best tree is readable text
+    assert not math.isnan(rows[-1]["heldout_best"])
+
+
+def test_elitism_keeps_the_best_fitness_from_getting_worse(tmp_path):
+    d = run_toy(tmp_path, generations=8, variation__mutation_prob=1.0)
+    best = [r["best_objective"] for r in runfolder.read_log(d)]
+    assert all(b2 >= b1 for b1, b2 in zip(best, best[1:], strict=False))
+
+
+def test_same_config_and_seed_give_the_same_log_on_every_backend(tmp_path):
+    serial = run_toy(tmp_path, "serial")
+    process = run_toy(tmp_path, "process", evaluation__backend="process", evaluation__workers=2)
+    dask = run_toy(tmp_path, "dask", evaluation__backend="dask", evaluation__workers=2)
+    assert log_without_time(serial) == log_without_time(process) == log_without_time(dask)
+    assert (serial / "best.bt").read_text() == (dask / "best.bt").read_text()
+
+
+def test_another_seed_gives_another_run(tmp_path):
+    a = run_toy(tmp_path, "a")
+    b = run_toy(tmp_path, "b", seed=4)
+    assert log_without_time(a) != log_without_time(b)
+
+
+def test_resume_from_a_checkpoint_ends_like_the_run_left_alone(tmp_path):
+    whole = run_toy(tmp_path, "whole", generations=6)
+    part = run_toy(tmp_path, "part", generations=2)
+    assert load_checkpoint(part)["generation"] == 2
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+    assert (part / "hall_of_fame.csv").read_text() == (whole / "hall_of_fame.csv").read_text()
+
+
+def test_resume_after_sigkill_ends_like_the_run_left_alone(tmp_path):
+    whole = run_toy(tmp_path, "whole", generations=6, env__delay=0.002)
+    cfg_path = tmp_path / "slow.toml"
+    cfg_path.write_text(
+        'name = "slow"\nseed = 3\ngenerations = 6\n[env]\nname = "toy_env:ToyEnv"\n'
+        'delay = 0.002\n[population]\nsize = 16\n[evaluation]\nbackend = "serial"\n'
+        "test_episodes = 2\ntrain_episodes = 2\n"
+    )
+    out = tmp_path / "killed"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "evobt.evo.cli", "run", str(cfg_path), "--out", str(out), "-q"],
+        env=os.environ.copy(),
+        stderr=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+    )
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        try:
+            if load_checkpoint(out)["generation"] >= 2:
+                break
+        except (FileNotFoundError, EOFError):
+            pass
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert load_checkpoint(out)["generation"] < 6, "the run finished before it was killed"
+    Evolution.resume(out, progress=False).run()
+    assert log_without_time(out) == log_without_time(whole)
+    assert (out / "best.bt").read_text() == (whole / "best.bt").read_text()
+
+
+def test_fixed_seeds_let_the_cache_skip_repeated_trees(tmp_path):
+    cfg = toy_config(generations=6)
+    d = runfolder.new_run_dir(cfg, tmp_path / "c")
+    evo = Evolution(cfg, d, progress=False)
+    calls = []
+    from evobt.evo.backends import SerialBackend
+
+    class Counting(SerialBackend):
+        def map(self, tasks, progress=None):
+            calls.extend((t.tree_text, t.seeds) for t in tasks)
+            return super().map(tasks, progress)
+
+    evo.backend = Counting()
+    evo.run()
+    rows = runfolder.read_log(d)
+    assert sum(r["cache_hits"] for r in rows) > 0
+    # a tree is never sent twice for the same seeds: the cache answered instead
+    assert len(calls) == len(set(calls)) == len(evo.cache.entries)
+    assert sum(r["evaluations"] for r in rows) <= len(calls)
+
+
+def test_an_exception_in_an_evaluation_stops_the_run_naming_the_tree(tmp_path):
+    ok = run_toy(tmp_path, "ok", generations=1)
+    assert ok.is_dir()
+    cfg = toy_config(env__fail_on="jump", generations=3)
+    d = runfolder.new_run_dir(cfg, tmp_path / "bad")
+    with pytest.raises(EvaluationError) as info:
+        Evolution(cfg, d, progress=False).run()
+    assert "jump" in info.value.tree_text
+    assert "jump exploded" in str(info.value)
+    saved = (d / "failed_tree.bt").read_text()
+    assert "jump" in saved
+    assert "jump exploded" in (d / "failure.txt").read_text()
+
+
+def test_run_folder_is_never_silently_overwritten(tmp_path):
+    cfg = toy_config()
+    a = runfolder.new_run_dir(cfg, None, tmp_path)
+    b = runfolder.new_run_dir(cfg, None, tmp_path)
+    assert a != b and a.name == "toy" and b.name == "toy-2"
+    (a / "x").write_text("keep")
+    with pytest.raises(FileExistsError, match="resume"):
+        runfolder.new_run_dir(cfg, a)
+
+
+def test_seeded_population_starts_with_the_planned_tree(tmp_path):
+    d = run_toy(tmp_path, generations=1, population__init="seeded")
+    state = load_checkpoint(d)
+    assert state["plan"] == "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))"
+    # the plan reaches the goal area, which random trees of generation 0 rarely do
+    assert runfolder.read_log(d)[0]["best_fitness"] > 10
+
+
+def test_keep_planned_keeps_the_plan_in_every_generation(tmp_path):
+    d = run_toy(
+        tmp_path,
+        generations=4,
+        population__init="seeded",
+        population__keep_planned=True,
+        selection__elites=0,
+    )
+    state = load_checkpoint(d)
+    texts = [t for t, _v, _f in state["population"]]
+    assert state["plan"] in texts
+
+
+def test_nsga2_mode_writes_a_pareto_front_of_fitness_against_size(tmp_path):
+    d = run_toy(tmp_path, generations=3, selection__mode="nsga2")
+    lines = (d / "pareto.csv").read_text().strip().splitlines()
+    assert lines[0].startswith("rank,fitness")
+    rows = [line.split(",") for line in lines[1:]]
+    sizes = [int(r[3]) for r in rows]
+    fits = [float(r[1]) for r in rows]
+    # along a Pareto front a bigger tree must be strictly fitter
+    pairs = sorted(zip(sizes, fits, strict=True))
+    assert all(f2 > f1 for (s1, f1), (s2, f2) in zip(pairs, pairs[1:], strict=False) if s2 > s1)
