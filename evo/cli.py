@@ -358,6 +358,10 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("--scenario")
     pl.add_argument("--env-opt", action="append", default=[], metavar="KEY=VALUE")
     pl.set_defaults(func=cmd_plan)
+
+    from evobt.evo import cli_visual
+
+    cli_visual.add_commands(sub)
     return p
 
 
