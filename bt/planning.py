@@ -28,6 +28,7 @@ by an earlier child. An action falsifying its *own* preconditions (``place`` bre
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 
@@ -185,6 +186,8 @@ class _Cond:
     ancestors: frozenset[str]
     ways: list[_Way] = field(default_factory=list)
     expanded: bool = False
+    #: still unexpanded but expandable (the reactive variant may give it ways later)
+    pending: bool = False
 
 
 @dataclass(eq=False)
@@ -204,19 +207,28 @@ def _expandable(c: _Cond, domain: _Domain, max_depth: int) -> bool:
     )
 
 
-def _expand_one(c: _Cond, domain: _Domain) -> None:
+def _expand_one(c: _Cond, domain: _Domain, max_depth: int) -> None:
     """Give ``c`` its alternatives, with unexpanded preconditions."""
     c.expanded = True
+    c.pending = False
     below = c.ancestors | {c.cond}
     c.ways = [
-        _Way(a, [_Cond(p, c.level + 1, below) for p in dict.fromkeys(a.pre)])
+        _Way(a, [_new_cond(p, c.level + 1, below, domain, max_depth) for p in dict.fromkeys(a.pre)])
         for a in domain.achievers[c.cond]
     ]
 
 
+def _new_cond(
+    cond: str, level: int, ancestors: frozenset[str], domain: _Domain, max_depth: int
+) -> _Cond:
+    c = _Cond(cond, level, ancestors)
+    c.pending = _expandable(c, domain, max_depth)
+    return c
+
+
 def _expand_all(c: _Cond, domain: _Domain, max_depth: int) -> None:
     if _expandable(c, domain, max_depth):
-        _expand_one(c, domain)
+        _expand_one(c, domain, max_depth)
     for w in c.ways:
         for p in w.pres:
             _expand_all(p, domain, max_depth)
@@ -260,11 +272,9 @@ def _stable_topo(n: int, preds: list[set[int]]) -> list[int] | None:
     return order
 
 
-def _cycle_edge(n: int, preds: list[set[int]], done: set[int]) -> tuple[int, int]:
-    """An edge (k, i) 'k must precede i' on a cycle, with i < k (a later child falsifying an
-    earlier one's condition); the first such by (i, k)."""
-    rest = [i for i in range(n) if i not in done]
-    start = rest[0]
+def _cycle_edges(n: int, preds: list[set[int]], done: set[int]) -> list[tuple[int, int]]:
+    """The edges (k, i) 'k must precede i' of one cycle among the children not in ``done``."""
+    start = min(i for i in range(n) if i not in done)
     path = [start]
     pos = {start: 0}
     while True:
@@ -275,14 +285,37 @@ def _cycle_edge(n: int, preds: list[set[int]], done: set[int]) -> tuple[int, int
         pos[nxt] = len(path)
         path.append(nxt)
     # cyc[j+1] must precede cyc[j]
-    edges = [(cyc[j + 1], cyc[j]) for j in range(len(cyc) - 1)]
-    back = [(k, i) for k, i in edges if i < k]
-    return min(back, key=lambda e: (e[1], e[0]))
+    return [(cyc[j + 1], cyc[j]) for j in range(len(cyc) - 1)]
+
+
+def _count_ways(c: _Cond) -> int:
+    return sum(1 + sum(_count_ways(p) for p in w.pres) for w in c.ways)
+
+
+def _cut_cost(child: _Cond, falsified: str) -> tuple[int, int]:
+    """(conditions left without alternatives, alternatives removed) if ``child`` is pruned."""
+    trial = copy.deepcopy(child)
+    emptied: list[tuple[_Cond, tuple[str, ...]]] = []
+    _prune(trial, falsified, emptied)
+    return len(emptied), _count_ways(child) - _count_ways(trial)
 
 
 def _resolve_sequence(children: list[_Cond], where: str, conflicts: list[Conflict]) -> list[_Cond]:
     """Reorder (and if needed prune) ``children`` so that no child's subtree may falsify a
     condition secured by a child to its left."""
+    # A child that may falsify a sibling's condition which nothing in the tree can re-achieve
+    # dooms the Sequence in either order: drop those alternatives first.
+    for i, fixed in enumerate(children):
+        if fixed.ways or fixed.pending:
+            continue
+        for k, other in enumerate(children):
+            if k != i and fixed.cond in _breaks(other):
+                emptied: list[tuple[_Cond, tuple[str, ...]]] = []
+                _prune(other, fixed.cond, emptied)
+                for c, dropped in emptied:
+                    conflict = Conflict(c.cond, fixed.cond, dropped, where)
+                    if conflict not in conflicts:
+                        conflicts.append(conflict)
     while True:
         n = len(children)
         secured = [c.cond for c in children]
@@ -298,7 +331,11 @@ def _resolve_sequence(children: list[_Cond], where: str, conflicts: list[Conflic
             if not free:
                 break
             done.add(free[0])
-        k, i = _cycle_edge(n, preds, done)
+        # Break the cycle where pruning costs least: fewest conditions left without any
+        # alternative, then fewest alternatives removed, then prefer pruning the later child
+        # (keeping declaration priority), then by position.
+        edges = _cycle_edges(n, preds, done)
+        k, i = min(edges, key=lambda e: (*_cut_cost(children[e[0]], secured[e[1]]), e[1] > e[0], e))
         emptied: list[tuple[_Cond, tuple[str, ...]]] = []
         _prune(children[k], secured[i], emptied)
         for c, dropped in emptied:
@@ -404,7 +441,7 @@ def _planned(
     _check_depth(max_depth)
     domain = _domain(actions)
     names = _check_goals(goals, domain, conditions)
-    roots = [_Cond(g, 1, frozenset()) for g in names]
+    roots = [_new_cond(g, 1, frozenset(), domain, max_depth) for g in names]
     for r in roots:
         _expand_all(r, domain, max_depth)
     conflicts: list[Conflict] = []
@@ -552,7 +589,7 @@ def expand_on_failure(
     domain = _domain(actions)
     names = _check_goals(goals, domain, conditions)
     cond_names = set(domain.conditions) | set(names)
-    roots = [_Cond(g, 1, frozenset()) for g in names]
+    roots = [_new_cond(g, 1, frozenset(), domain, max_depth) for g in names]
     conflicts: list[Conflict] = []
     expanded: list[str] = []
     ticks = 0
@@ -583,7 +620,7 @@ def expand_on_failure(
         runner.reset()
         if target is None:
             break
-        _expand_one(target, domain)
+        _expand_one(target, domain, max_depth)
         expanded.append(target.cond)
         roots = _resolve_goals(roots, conflicts)
     return ExpansionResult(_emit(roots)[0], status, ticks, tuple(expanded), tuple(conflicts))
