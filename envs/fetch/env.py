@@ -285,6 +285,9 @@ class FetchEnv(BTEnv):
         if self.done:
             return True
         vx, vy = (0.0, 0.0) if self.depleted else self._cmd
+        v = math.hypot(vx, vy)
+        if v > MAX_SPEED:  # the velocity controller's limit
+            vx, vy = vx * MAX_SPEED / v, vy * MAX_SPEED / v
         w.drive(vx, vy)
         x0, y0 = self.rx, self.ry
         w.step(self.steps_per_tick)

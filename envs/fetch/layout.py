@@ -124,7 +124,7 @@ def _try_layout(rng: random.Random, seed: int, scen: Scenario) -> Layout | None:
         return (-1.0, -1.0)
 
     robot = free_point(0.35, 1.0, INFLATE + 0.05)
-    n_main = scen.n_objects - (1 if scen.blocked else 0)
+    n_main = scen.n_objects - (2 if scen.blocked else 0)
     objects: list[tuple[float, float]] = []
     lo = 2.0 if scen.long_trip else 1.3
     for _ in range(n_main):

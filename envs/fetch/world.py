@@ -42,6 +42,7 @@ class World:
         space.solver_mode = pymunk.SolverMode.BASELINE
         space.gravity = (0.0, 0.0)
         space.iterations = 10
+        space.collision_slop = 0.005  # metres (the default 0.1 is meant for pixels)
         self.space = space
         static = space.static_body
         self.wall_shapes: list[pymunk.Shape] = []
