@@ -1,0 +1,179 @@
+"""Behaviour-preserving simplification of trees.
+
+``simplify(tree)`` returns a tree that, ticked with the same leaf outcomes, returns the same
+status every tick and ticks and halts the same action leaves in the same order. Rules (each
+applied bottom-up until nothing changes; ``go`` is SUCCESS for sequences, FAILURE for
+fallbacks):
+
+1. **Flatten** a composite child of the same kind into its parent: ``(-> a (-> b c) d)`` is
+   ``(-> a b c d)``; also for ``->*``/``?*`` (the inner memory resumes exactly where the flat
+   one would: both clear together on completion, failure or halt).
+2. **Unreachable children**: in a (memory or reactive) sequence/fallback, children after one
+   that can never return ``go`` are never ticked and are dropped
+   (``(? a (force-success b) c)`` is ``(? a (force-success b))``).
+3. **Single child**: a composite or Parallel with one child is that child (a one-child
+   memory composite never has memory other than 0; ``par 1`` of one child returns its status).
+4. **Memory that cannot matter**: a memory composite where no child but the first can return
+   RUNNING always resumes at child 1, i.e. behaves as the reactive one.
+5. **Decorators**: ``(not (not x))`` is ``x``; ``(not (force-success x))`` is
+   ``(force-failure x)`` and vice versa; an outer force decorator overrides an inner
+   ``not``/force; ``(force-success x)`` is ``x`` when ``x`` cannot fail (``force-failure``:
+   cannot succeed).
+6. **Counters**: ``(repeat 1 x)`` and ``(retry 1 x)`` are ``x``; ``(repeat N x)`` is ``x`` when
+   ``x`` cannot succeed (``retry``: cannot fail); ``(repeat N (repeat M x))`` is
+   ``(repeat N*M x)`` (likewise retry: both count the same successes and clear together).
+
+Whether a node "can" return a status is a sound over-approximation: a leaf can return anything,
+a condition (with a vocabulary) only SUCCESS/FAILURE.
+
+With a ``vocabulary``, subtrees of conditions only ("pure") are also simplified, assuming what
+the vocabulary promises: conditions are side-effect-free queries of the world, so evaluating the
+same condition again with no action ticked in between gives the same answer:
+
+7. a pure child that always returns ``go`` is dropped from a sequence/fallback (unless it is
+   the only child); a pure child equal to the child right before it is dropped;
+   ``(repeat N p)`` and ``(retry N p)`` of a pure ``p`` are ``p``.
+
+Condition leaves may be ticked fewer times after rule 7; action leaves never change.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from evobt.bt.nodes import (
+    Fallback,
+    FallbackMem,
+    ForceFailure,
+    ForceSuccess,
+    Inverter,
+    Leaf,
+    Node,
+    Parallel,
+    Repeat,
+    Retry,
+    Sequence,
+    SequenceMem,
+)
+from evobt.bt.status import Status
+from evobt.bt.vocabulary import Vocabulary
+
+S, F, R = Status.SUCCESS, Status.FAILURE, Status.RUNNING
+_ANY = frozenset((S, F, R))
+_NO_RUN = frozenset((S, F))
+_GO = {Sequence: S, SequenceMem: S, Fallback: F, FallbackMem: F}
+_REACTIVE = {SequenceMem: Sequence, FallbackMem: Fallback}
+_SWAP = {S: F, F: S, R: R}
+
+
+@dataclass(frozen=True, slots=True)
+class _Info:
+    node: Node
+    outs: frozenset[Status]
+    pure: bool
+    kids: tuple[_Info, ...]
+
+
+def simplify(tree: Node, vocabulary: Vocabulary | None = None) -> Node:
+    """An equivalent, usually smaller tree (see the module docstring for the rules)."""
+    return _Simplifier(vocabulary).simp(tree).node
+
+
+def can_return(tree: Node, vocabulary: Vocabulary | None = None) -> frozenset[Status]:
+    """The statuses ``tree`` may return (a sound over-approximation)."""
+    return _Simplifier(vocabulary).simp(tree).outs
+
+
+class _Simplifier:
+    def __init__(self, vocabulary: Vocabulary | None) -> None:
+        self.vocabulary = vocabulary
+
+    def simp(self, node: Node) -> _Info:
+        if isinstance(node, Leaf):
+            cond = self.vocabulary is not None and self.vocabulary.is_condition(node.name)
+            return _Info(node, _NO_RUN if cond else _ANY, cond, ())
+        kids = tuple(self.simp(c) for c in node.children)
+        return self.build(node, kids)
+
+    def build(self, node: Node, kids: tuple[_Info, ...]) -> _Info:
+        kind = type(node)
+        if kind in _GO:
+            return self.composite(kind, kids)
+        if kind is Parallel:
+            return self.parallel(node.threshold, kids)  # type: ignore[attr-defined]
+        (k,) = kids
+        if kind is Inverter:
+            inner = type(k.node)
+            if inner is Inverter:
+                return k.kids[0]
+            if inner is ForceSuccess:
+                return self.build(ForceFailure(k.kids[0].node), k.kids)
+            if inner is ForceFailure:
+                return self.build(ForceSuccess(k.kids[0].node), k.kids)
+            return _Info(Inverter(k.node), frozenset(_SWAP[s] for s in k.outs), k.pure, kids)
+        if kind in (ForceSuccess, ForceFailure):
+            forced = S if kind is ForceSuccess else F
+            other = F if forced is S else S
+            if other not in k.outs:
+                return k
+            if type(k.node) in (Inverter, ForceSuccess, ForceFailure):
+                return self.build(kind(k.kids[0].node), k.kids)  # type: ignore[call-arg]
+            outs = frozenset({forced} | ({R} & k.outs))
+            return _Info(kind(k.node), outs, k.pure, kids)  # type: ignore[call-arg]
+        if kind in (Repeat, Retry):
+            n = node.n  # type: ignore[attr-defined]
+            loop_on = S if kind is Repeat else F
+            if n == 1 or loop_on not in k.outs or (self.vocabulary is not None and k.pure):
+                return k
+            if type(k.node) is kind:
+                m = k.node.n  # type: ignore[attr-defined]
+                return self.build(kind(n * m, k.kids[0].node), k.kids)  # type: ignore[call-arg]
+            return _Info(kind(n, k.node), k.outs, k.pure, kids)  # type: ignore[call-arg]
+        raise TypeError(f"unknown node kind {kind.__name__}")
+
+    def composite(self, kind: type[Node], kids: tuple[_Info, ...]) -> _Info:
+        while True:
+            go = _GO[kind]
+            flat: list[_Info] = []
+            for k in kids:
+                if type(k.node) is kind:
+                    flat.extend(k.kids)
+                else:
+                    flat.append(k)
+            for j, k in enumerate(flat):
+                if go not in k.outs:
+                    del flat[j + 1 :]
+                    break
+            if self.vocabulary is not None:
+                kept = [k for k in flat if not (k.pure and k.outs == {go})]
+                flat = kept or flat[:1]
+                dedup = [flat[0]]
+                for k in flat[1:]:
+                    if not (k.pure and dedup[-1].pure and k.node == dedup[-1].node):
+                        dedup.append(k)
+                flat = dedup
+            if len(flat) == 1:
+                return flat[0]
+            if kind in _REACTIVE and all(R not in k.outs for k in flat[1:]):
+                kind = _REACTIVE[kind]
+                kids = tuple(flat)
+                continue
+            outs = set().union(*(k.outs - {go} for k in flat))
+            if go in flat[-1].outs:
+                outs.add(go)
+            node = kind(tuple(k.node for k in flat))  # type: ignore[call-arg]
+            return _Info(node, frozenset(outs), all(k.pure for k in flat), tuple(flat))
+
+    def parallel(self, threshold: int, kids: tuple[_Info, ...]) -> _Info:
+        if len(kids) == 1:
+            return kids[0]
+        n = len(kids)
+        outs: set[Status] = set()
+        if sum(S in k.outs for k in kids) >= threshold:
+            outs.add(S)
+        if sum(F in k.outs for k in kids) > n - threshold:
+            outs.add(F)
+        if any(R in k.outs for k in kids):
+            outs.add(R)
+        node = Parallel(threshold, tuple(k.node for k in kids))
+        return _Info(node, frozenset(outs), all(k.pure for k in kids), kids)
