@@ -26,7 +26,6 @@ from collections.abc import Mapping
 from typing import Any, ClassVar
 
 import numpy as np
-
 from evobt.bt.planning import ActionTemplate
 from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary
@@ -269,8 +268,11 @@ class PlatformerEnv(BTEnv):
             return FAILURE
 
         def jump_right() -> Status:
-            if ctl[0] < walk:
-                ctl[0] = walk
+            # at least walking speed; a run in progress keeps its speed
+            vx = S.world.player.velocity.x
+            target = walk if vx < walk else (run if vx > run else vx)
+            if ctl[0] < target:
+                ctl[0] = target
             if S.world.on_ground:
                 ctl[1] = True
                 return SUCCESS

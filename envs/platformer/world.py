@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 
 import pymunk
-
 from evobt.envs.platformer.level import Level, PhysicsParams
 
 PLAYER_TYPE = 1
@@ -150,13 +149,16 @@ class World:
         self.stomps = 0
         self.fire_kills = 0
         self.on_ground = False
+        self.wall_left = False
+        self.wall_right = False
         self.start_x = body.position.x
         self.max_x = self.start_x
         self.flag_x = float(level.flag_col)
         self._stomped: list[Enemy] = []
         space.on_collision(PLAYER_TYPE, ENEMY_TYPE, begin=self._player_meets_enemy)
         self._spawn_enemies()
-        self._update_ground()
+        # no contacts exist before the first step: the start cell stands on a tile or not
+        self.on_ground = level.is_solid(sc, sr - 1)
 
     # -- contact callbacks ------------------------------------------------------------
 
@@ -215,6 +217,12 @@ class World:
         vx, vy = pb.velocity
         t = self.tick_dt
         dvx = 0.0
+        if move > 0.0:
+            self.facing = 1
+        elif move < 0.0:
+            self.facing = -1
+        if (move > 0.0 and self.wall_right) or (move < 0.0 and self.wall_left):
+            move = 0.0  # pressing into a wall it touches: no push (keeps penetration at zero)
         if move != 0.0 or self.on_ground:
             limit = (p.ground_accel if self.on_ground else p.air_accel) * t
             dvx = move - vx
@@ -222,10 +230,6 @@ class World:
                 dvx = limit
             elif dvx < -limit:
                 dvx = -limit
-            if move > 0.0:
-                self.facing = 1
-            elif move < 0.0:
-                self.facing = -1
         dvy = 0.0
         if jump and self.on_ground:
             dvy = p.jump_speed - vy
@@ -275,9 +279,18 @@ class World:
         self._update_ground()
 
     def _update_ground(self) -> None:
-        hit = []
-        self.player.each_arbiter(lambda a: hit.append(a.normal.y))
-        self.on_ground = any(ny < -0.7 for ny in hit)
+        """Contacts of the player (normals point from the player to what it touches):
+        ground below, walls left and right."""
+        normals: list = []
+        self.player.each_arbiter(lambda a: normals.append(a.normal))
+        self.on_ground = self.wall_left = self.wall_right = False
+        for n in normals:
+            if n.y < -0.7:
+                self.on_ground = True
+            elif n.x > 0.7:
+                self.wall_right = True
+            elif n.x < -0.7:
+                self.wall_left = True
 
     def _move_fireballs(self, t: float) -> None:
         """Sweep each fireball over this period's flight: it stops at the first solid tile or

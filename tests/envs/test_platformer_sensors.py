@@ -1,0 +1,115 @@
+"""The receptive field and the named conditions against crafted layouts."""
+
+from __future__ import annotations
+
+import pytest
+
+from evobt.envs.platformer.env import PlatformerEnv
+from evobt.envs.platformer.sensors import cell_offsets
+
+# player at (2, 2); brick up-right (3, 3) = cell 8; enemy right (3, 2) = cell 13;
+# pipe two right (4, 2) = cell 14; rows 1 and 0 below are ground = cells 15..24
+LAYOUT = """
+............
+...B........
+..MEP......F
+############
+############
+"""
+
+
+def conditions(env: PlatformerEnv, prefix: str) -> set[int]:
+    leaves = env.leaves()
+    n = env.field**2
+    return {k for k in range(n) if leaves[f"{prefix}{k}"]() is True}
+
+
+def test_obstacle_cells_match_the_layout():
+    env = PlatformerEnv(level=LAYOUT)
+    env.reset(seed=0)
+    assert conditions(env, "obstacle_in_cell_") == {8, 14} | set(range(15, 25))
+
+
+def test_enemy_cells_match_the_layout():
+    env = PlatformerEnv(level=LAYOUT)
+    env.reset(seed=0)
+    assert conditions(env, "enemy_in_cell_") == {13}
+
+
+def test_named_conditions_on_the_layout():
+    env = PlatformerEnv(level=LAYOUT)
+    env.reset(seed=0)
+    leaves = env.leaves()
+    assert leaves["on_ground"]() is True
+    assert leaves["can_jump"]() is True
+    assert leaves["can_shoot"]() is True
+    assert leaves["enemy_ahead"]() is True
+    assert leaves["wall_ahead"]() is False  # the enemy's cell is free of tiles
+    assert leaves["pit_ahead"]() is False
+    assert leaves["path_clear"]() is False
+    assert leaves["flag_reached"]() is False
+
+
+def test_wall_pit_and_ceiling_conditions():
+    env = PlatformerEnv(level="""
+    ..........
+    ..B.......
+    ..M#..#..F
+    ####..####
+    """)
+    env.reset(seed=0)
+    leaves = env.leaves()
+    assert leaves["wall_ahead"]() is True
+    assert leaves["pit_ahead"]() is True  # columns 4 and 5 have no floor
+    assert leaves["can_jump"]() is False  # a brick right above the head
+    assert leaves["enemy_ahead"]() is False
+    assert leaves["path_clear"]() is False
+
+
+def test_cells_left_of_the_map_are_wall():
+    env = PlatformerEnv(level="""
+    ......
+    M....F
+    ######
+    """)
+    env.reset(seed=0)
+    cells = conditions(env, "obstacle_in_cell_")
+    assert {0, 1, 5, 6, 10, 11, 15, 16, 20, 21} <= cells  # columns -2 and -1
+    assert 12 not in cells and 13 not in cells
+
+
+def test_the_enemy_cell_follows_the_enemy():
+    env = PlatformerEnv(level="""
+    ............
+    ............
+    ..M...E....F
+    ############
+    """, stall_time=100.0)
+    env.reset(seed=0)
+    assert conditions(env, "enemy_in_cell_") == set()  # 4 columns right: outside 5 x 5
+    seen = []
+    for _ in range(36):
+        env.step("idle")
+        seen.append(conditions(env, "enemy_in_cell_"))
+    assert {14} in seen and {13} in seen
+    assert seen.index({14}) < seen.index({13})
+
+
+def test_cell_numbering_is_row_major_from_the_top_left():
+    offs = cell_offsets(5)
+    assert offs[0] == (-2, 2) and offs[4] == (2, 2) and offs[12] == (0, 0)
+    assert offs[13] == (1, 0) and offs[17] == (0, -1) and offs[24] == (2, -2)
+    assert cell_offsets(7)[24] == (0, 0)
+    with pytest.raises(ValueError, match="odd"):
+        cell_offsets(4)
+
+
+def test_a_7x7_field_offers_49_cells_of_each_kind():
+    env = PlatformerEnv(level=LAYOUT, field=7)
+    env.reset(seed=0)
+    v = env.vocabulary()
+    assert "obstacle_in_cell_48" in v.conditions and "enemy_in_cell_48" in v.conditions
+    assert "obstacle_in_cell_49" not in v
+    # player's cell in 7x7 is 24; the pipe two to the right is 26
+    assert 26 in conditions(env, "obstacle_in_cell_")
+    assert conditions(env, "enemy_in_cell_") == {25}
