@@ -558,7 +558,7 @@ class FetchEnv(BTEnv):
         if d < 1e-9:
             return RUNNING
         speed = MAX_SPEED
-        if wx == tx and wy == ty:
+        if wx == f.tx and wy == f.ty:
             speed = min(MAX_SPEED, max(0.25, 2.5 * (d - stop)))
         self._cmd = (dx / d * speed, dy / d * speed)
         return RUNNING

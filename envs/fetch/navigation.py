@@ -26,6 +26,8 @@ import numpy as np
 
 INF = math.inf
 LOOKAHEAD = 10
+#: lattice (m) that targets snap to before a field is computed
+SNAP = 0.02
 _SQRT2 = math.sqrt(2.0)
 
 
@@ -84,7 +86,8 @@ class Grid:
             dy = np.maximum(np.abs(gy - b.cy) - b.hh, 0.0)
             blocked |= dx * dx + dy * dy < r2
         self.free: list[bool] = (~blocked).ravel().tolist()
-        self._fields: dict[tuple[int, ...], Field] = {}
+        self._fields: dict[tuple[int, int, float], Field] = {}
+        self._by_target: dict[tuple[float, float, float], Field] = {}
 
     # -- cells ----------------------------------------------------------------------------
 
@@ -135,12 +138,27 @@ class Grid:
     def field(self, tx: float, ty: float, radius: float) -> Field:
         """Distance field to target (tx, ty), seeded by free cells within ``radius`` of it.
 
-        Cached per seed set (results depend only on the grid, the seeds and the target)."""
-        seeds = self.cells_within(tx, ty, radius)
-        key = (round(tx * 1000), round(ty * 1000), *(c for c, _ in seeds))
-        f = self._fields.get(key)
+        The target is snapped to a :data:`SNAP` metre lattice first, so the field is a pure
+        function of (grid, snapped target, radius) and the cache never changes a result,
+        whatever was asked before; a slowly moving target is recomputed only every SNAP."""
+        quick = (tx, ty, radius)
+        f = self._by_target.get(quick)
         if f is not None:
             return f
+        key = (round(tx / SNAP), round(ty / SNAP), radius)
+        f = self._fields.get(key)
+        if f is None:
+            f = self._field(key[0] * SNAP, key[1] * SNAP, radius)
+            if len(self._fields) > 64:
+                self._fields.clear()
+            self._fields[key] = f
+        if len(self._by_target) > 256:
+            self._by_target.clear()
+        self._by_target[quick] = f
+        return f
+
+    def _field(self, tx: float, ty: float, radius: float) -> Field:
+        seeds = self.cells_within(tx, ty, radius)
         n = self.nx * self.ny
         dist = [INF] * n
         parent = [-1] * n
@@ -178,11 +196,7 @@ class Grid:
                         dist[nb] = nd
                         parent[nb] = c
                         push(heap, (nd, nb))
-        f = Field(dist, parent, tx, ty)
-        if len(self._fields) > 64:
-            self._fields.clear()
-        self._fields[key] = f
-        return f
+        return Field(dist, parent, tx, ty)
 
     def robot_cell(self, field: Field, x: float, y: float) -> int:
         """The cell the robot at (x, y) steers from: its own cell, or when that one is blocked

@@ -262,12 +262,14 @@ def test_fitness_rises_from_random_to_partial_to_full_solutions():
     assert max(mean_fitness(t) for t in random_like) < approach < grasp < full
 
 
-def test_reset_rebuilds_the_same_episode():
-    env = FetchEnv(scenario="disturbances")
+def test_episode_does_not_depend_on_what_ran_before():
     tree = parse(LECTURE_TREE)
-    a = run_episode(env, tree, 11).metrics
-    run_episode(env, tree, 12)
-    assert run_episode(env, tree, 11).metrics == a
+    for name in ("disturbances", "multi"):
+        fresh = run_episode(FetchEnv(scenario=name), tree, 11).metrics
+        env = FetchEnv(scenario=name)
+        run_episode(env, parse("(-> move_to_object move_to_safe_area)"), 11)
+        run_episode(env, tree, 12)
+        assert run_episode(env, tree, 11).metrics == fresh
 
 
 # -- gymnasium face and rendering ---------------------------------------------------------
