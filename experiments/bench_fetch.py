@@ -65,11 +65,51 @@ def bench_fetch(quick: bool = False, scenario: str = "basic") -> dict[str, float
     }
 
 
+def scenario_table(n_seeds: int = 50) -> list[dict[str, float | str]]:
+    """Planned tree (backward chaining from the env's models) and the reference fixes, per
+    scenario, on ``n_seeds`` held-out seeds: success rate, mean fitness, mean ticks."""
+    from evobt.bt import to_text
+    from evobt.bt.planning import backward_chain
+    from evobt.envs.fetch.scenarios import SCENARIOS
+
+    rows: list[dict[str, float | str]] = []
+    for name in SCENARIOS:
+        env = FetchEnv(scenario=name)
+        planned = backward_chain(env.goals(), env.action_models(), conditions=env.vocabulary())
+        trees = {"planned": planned}
+        if name in TREES:
+            trees["reference fix"] = parse(TREES[name], env.vocabulary())
+        for label, tree in trees.items():
+            res = [run_episode(env, tree, s) for s in env.seeds("test", n_seeds)]
+            n = len(res)
+            rows.append(
+                {
+                    "scenario": name,
+                    "tree": label,
+                    "text": to_text(tree),
+                    "success_rate": sum(r.metrics["success"] for r in res) / n,
+                    "mean_fitness": sum(r.fitness for r in res) / n,
+                    "mean_ticks": sum(r.metrics["ticks"] for r in res) / n,
+                    "mean_depletions": sum(r.metrics["battery_depletions"] for r in res) / n,
+                }
+            )
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--scenario", default="basic")
+    ap.add_argument("--table", action="store_true", help="score the planned tree per scenario")
     args = ap.parse_args()
+    if args.table:
+        for row in scenario_table():
+            print(
+                f"| {row['scenario']} | {row['tree']} | {row['success_rate']:.2f} | "
+                f"{row['mean_fitness']:.1f} | {row['mean_ticks']:.0f} | "
+                f"{row['mean_depletions']:.2f} |"
+            )
+        return
     print(json.dumps(bench_fetch(args.quick, args.scenario), indent=2))
 
 

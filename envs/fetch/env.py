@@ -144,6 +144,7 @@ class FetchEnv(BTEnv):
             conds, acts = conds + SPARE_CONDITIONS, acts + SPARE_ACTIONS
         self._vocabulary = Vocabulary(conds, acts)
         self._layouts: dict[int, tuple[Layout, Grid]] = {}
+        self._grids: dict[tuple[Box, ...], Grid] = {}
         self._leaves = self._make_leaves()
         self.world: World | None = None
 
@@ -523,7 +524,12 @@ class FetchEnv(BTEnv):
             if box.distance(gx, gy) < NEAR_GOAL + 0.2:
                 continue
             walls = (*self.walls, box)
-            grid = Grid(WIDTH, HEIGHT, CELL, walls, INFLATE)
+            grid = self._grids.get(walls)
+            if grid is None:  # a pure function of the walls, so caching changes no result
+                grid = Grid(WIDTH, HEIGHT, CELL, walls, INFLATE)
+                if len(self._grids) >= 256:
+                    self._grids.clear()
+                self._grids[walls] = grid
             goal_f = grid.field(gx, gy, NEAR_GOAL - 0.05)
             rc = grid.robot_cell(goal_f, self.rx, self.ry)
             obj_ok = (

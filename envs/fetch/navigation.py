@@ -27,7 +27,7 @@ import numpy as np
 INF = math.inf
 LOOKAHEAD = 10
 #: lattice (m) that targets snap to before a field is computed
-SNAP = 0.02
+SNAP = 0.05
 _SQRT2 = math.sqrt(2.0)
 
 
