@@ -507,13 +507,14 @@ def find_conflicts(
     actions: Iterable[ActionTemplate],
     *,
     max_depth: int = DEFAULT_MAX_DEPTH,
+    conditions: Iterable[str] | Vocabulary | None = None,
 ) -> list[tuple[str, str, str]]:
     """Conflicts of the *unresolved* backward-chained tree (declaration order, nothing
     pruned): triples ``(where, action, falsified)`` — ``action`` sits in a Sequence child to
     the right of the child securing ``falsified``. For diagnosis and tests."""
     _check_depth(max_depth)
     domain = _domain(actions)
-    roots = [_Cond(g, 1, frozenset()) for g in _check_goals(goals, domain, None)]
+    roots = [_Cond(g, 1, frozenset()) for g in _check_goals(goals, domain, conditions)]
     for r in roots:
         _expand_all(r, domain, max_depth)
     found: list[tuple[str, str, str]] = []
