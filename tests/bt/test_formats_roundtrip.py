@@ -3,14 +3,12 @@ place; views (ascii, dot); canonical text and stable hash."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import subprocess
 import sys
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
 from evobt.bt import (
     Fallback,
     FallbackMem,
@@ -35,6 +33,8 @@ from evobt.bt.canonical import canonical_text, stable_hash
 from evobt.bt.dot import to_dot
 from evobt.bt.formats import DUMP_FORMATS, dump, load
 from evobt.bt.json_format import from_json, to_json
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 NAMES = ("a", "door_open", "x.y", "Sequence", "alt>1000ft", "b-2", "Action")
 VOCAB = Vocabulary(("door_open", "alt>1000ft"), ("a", "x.y", "Sequence", "b-2", "Action"))
@@ -102,10 +102,8 @@ def test_corrupted_json_and_xml_raise_tree_error(tree, data):
         j = data.draw(st.integers(i, min(len(text), i + 5)))
         junk = data.draw(st.text(alphabet='<>/{}[]":,= ax1', max_size=4))
         bad = text[:i] + junk + text[j:]
-        try:
+        with contextlib.suppress(TreeError):
             loader(bad)
-        except TreeError:
-            pass
 
 
 def test_parse_errors_say_where_and_what():
