@@ -5,9 +5,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from PIL import Image, ImageDraw
-
 from evobt.envs.platformer.world import World
+from PIL import Image, ImageDraw
 
 SKY = (107, 140, 255)
 TILE_COLOURS = {

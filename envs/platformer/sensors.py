@@ -111,7 +111,8 @@ class Senses:
         self.update()
 
     def update(self) -> None:
-        x, y = self.world.player.position
+        w = self.world
+        x, y = w.px, w.py
         self.col = math.floor(x)
         self.row = math.floor(y)
         self.base = self.grid.index(self.col, self.row)
@@ -125,7 +126,7 @@ class Senses:
             col, row = self.col, self.row
             cells = set()
             for e in self.world.enemies:
-                ex, ey = e.body.position
+                ex, ey = e.x, e.y
                 c, r = math.floor(ex), math.floor(ey)
                 if abs(c - col) <= reach and abs(r - row) <= reach:
                     cells.add(g.index(c, r))
@@ -156,9 +157,9 @@ class Senses:
 
     def enemy_ahead(self) -> bool:
         """An enemy within 4 tiles ahead (right) of the player and 1.5 tiles of its height."""
-        px, py = self.world.player.position
+        px, py = self.world.px, self.world.py
         for e in self.world.enemies:
-            ex, ey = e.body.position
+            ex, ey = e.x, e.y
             if 0.0 < ex - px <= 4.0 and abs(ey - py) <= 1.5:
                 return True
         return False

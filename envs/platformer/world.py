@@ -33,7 +33,7 @@ ENEMY_FALL_LIMIT = -3.0
 class Enemy:
     """A live Goomba-like enemy: its body, speed (tiles/s) and current direction."""
 
-    __slots__ = ("body", "shape", "speed", "direction", "alive", "moved")
+    __slots__ = ("body", "shape", "speed", "direction", "alive", "x", "y")
 
     def __init__(self, body: pymunk.Body, shape: pymunk.Shape, speed: float, direction: int):
         self.body = body
@@ -41,7 +41,7 @@ class Enemy:
         self.speed = speed
         self.direction = direction
         self.alive = True
-        self.moved = False
+        self.x, self.y = body.position
 
 
 def merge_rectangles(level: Level) -> list[tuple[int, int, int, int]]:
@@ -151,7 +151,8 @@ class World:
         self.on_ground = False
         self.wall_left = False
         self.wall_right = False
-        self.start_x = body.position.x
+        self.px, self.py = body.position
+        self.start_x = self.px
         self.max_x = self.start_x
         self.flag_x = float(level.flag_col)
         self._stomped: list[Enemy] = []
@@ -183,7 +184,7 @@ class World:
     # -- enemies ----------------------------------------------------------------------
 
     def _spawn_enemies(self) -> None:
-        horizon = self.player.position.x + SPAWN_AHEAD
+        horizon = self.px + SPAWN_AHEAD
         pending = self.pending
         es = self.p.enemy_size
         while pending and pending[0].col < horizon:
@@ -193,6 +194,7 @@ class World:
             shape = pymunk.Poly.create_box(body, (es - 0.1, es - 0.1), radius=0.05)
             shape.friction = 0.0
             shape.collision_type = ENEMY_TYPE
+            body.velocity = (spec.direction * spec.speed, 0.0)
             self.space.add(body, shape)
             enemy = Enemy(body, shape, spec.speed, spec.direction)
             self.enemies.append(enemy)
@@ -237,17 +239,8 @@ class World:
         if dvx != 0.0 or dvy != 0.0:
             pb.apply_impulse_at_local_point((dvx, dvy))  # mass 1: impulse = velocity change
         if shoot and self.can_shoot():
-            x, y = pb.position
-            self.fireballs.append([x + 0.5 * self.facing, y, float(self.facing), 0.0])
+            self.fireballs.append([self.px + 0.5 * self.facing, self.py, float(self.facing), 0.0])
             self.shoot_ready_at = self.time + p.fireball_cooldown
-
-        for e in self.enemies:
-            b = e.body
-            evx, evy = b.velocity
-            if e.moved and abs(evx) < 0.5 * e.speed:
-                e.direction = -e.direction  # blocked by a wall or another enemy: turn
-            e.moved = True
-            b.velocity = (e.direction * e.speed, evy)
 
         step = self.space.step
         dt = self.dt
@@ -261,12 +254,12 @@ class World:
             for e in self._stomped:
                 self._remove_enemy(e)
             self._stomped.clear()
+        if self.enemies:
+            self._walk_enemies(t)
+        x, y = pb.position
+        self.px, self.py = x, y
         if self.fireballs:
             self._move_fireballs(t)
-        if self.enemies:
-            for e in [e for e in self.enemies if e.body.position.y < ENEMY_FALL_LIMIT]:
-                self._remove_enemy(e)
-        x, y = pb.position
         if x > self.max_x:
             self.max_x = x
         if y < FALL_LIMIT:
@@ -274,23 +267,43 @@ class World:
             self.fell = True
         if x >= self.flag_x and not self.dead:
             self.completed = True
-        if self.pending:
+        pending = self.pending
+        if pending and pending[0].col < x + SPAWN_AHEAD:
             self._spawn_enemies()
-        self._update_ground()
-
-    def _update_ground(self) -> None:
-        """Contacts of the player (normals point from the player to what it touches):
-        ground below, walls left and right."""
-        normals: list = []
-        self.player.each_arbiter(lambda a: normals.append(a.normal))
         self.on_ground = self.wall_left = self.wall_right = False
-        for n in normals:
-            if n.y < -0.7:
-                self.on_ground = True
-            elif n.x > 0.7:
-                self.wall_right = True
-            elif n.x < -0.7:
-                self.wall_left = True
+        pb.each_arbiter(self._touch)
+
+    def _walk_enemies(self, t: float) -> None:
+        """After a period: cache positions, turn enemies that were blocked (moved less than
+        half their way), restore the speed of any that were slowed, drop fallen ones."""
+        fallen = []
+        for e in self.enemies:
+            b = e.body
+            x, y = b.position
+            moved = (x - e.x) * e.direction
+            e.x, e.y = x, y
+            if y < ENEMY_FALL_LIMIT:
+                fallen.append(e)
+                continue
+            way = e.speed * t
+            if moved < 0.5 * way:
+                e.direction = -e.direction  # blocked by a wall or another enemy: turn
+                b.velocity = (e.direction * e.speed, b.velocity.y)
+            elif abs(moved - way) > 1e-6 * way:
+                b.velocity = (e.direction * e.speed, b.velocity.y)
+        for e in fallen:
+            self._remove_enemy(e)
+
+    def _touch(self, arbiter: pymunk.Arbiter) -> None:
+        """One contact of the player (the normal points from the player to what it touches):
+        ground below, walls left and right."""
+        nx, ny = arbiter.normal
+        if ny < -0.7:
+            self.on_ground = True
+        elif nx > 0.7:
+            self.wall_right = True
+        elif nx < -0.7:
+            self.wall_left = True
 
     def _move_fireballs(self, t: float) -> None:
         """Sweep each fireball over this period's flight: it stops at the first solid tile or
@@ -321,7 +334,7 @@ class World:
             for e in self.enemies:
                 if not e.alive:
                     continue
-                ex, ey = e.body.position
+                ex, ey = e.x, e.y
                 if abs(ey - y) <= reach and lo - reach <= ex <= hi + reach:
                     dist = (ex - x) * d
                     if dist < best:

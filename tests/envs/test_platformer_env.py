@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from evobt.bt import parse
 from evobt.bt.status import Status
 from evobt.envs import make, run_episode
@@ -48,11 +47,26 @@ def test_bad_options_raise_naming_the_option(options, message):
 def test_vocabulary_has_the_field_the_extras_and_the_actions():
     v = PlatformerEnv().vocabulary()
     assert len(v.conditions) == 2 * 25 + 8
-    for name in ("on_ground", "can_jump", "can_shoot", "pit_ahead", "enemy_ahead",
-                 "wall_ahead", "obstacle_in_cell_24", "enemy_in_cell_0"):
+    for name in (
+        "on_ground",
+        "can_jump",
+        "can_shoot",
+        "pit_ahead",
+        "enemy_ahead",
+        "wall_ahead",
+        "obstacle_in_cell_24",
+        "enemy_in_cell_0",
+    ):
         assert name in v.conditions
-    assert set(v.actions) == {"move_right", "move_left", "run_right", "jump", "jump_right",
-                              "shoot", "idle"}
+    assert set(v.actions) == {
+        "move_right",
+        "move_left",
+        "run_right",
+        "jump",
+        "jump_right",
+        "shoot",
+        "idle",
+    }
 
 
 def test_train_and_test_seeds_are_disjoint():
@@ -66,10 +80,10 @@ def test_train_and_test_seeds_are_disjoint():
 def test_same_tree_and_seed_give_identical_metrics_in_one_process():
     env = PlatformerEnv(difficulty=4)
     tree = parse(TREE, env.vocabulary())
-    a = [run_episode(env, tree, s).metrics for s in (1, 2, 3)]
+    a = [run_episode(env, tree, s).metrics for s in range(1, 8)]
     other = PlatformerEnv(difficulty=4)
     run_episode(other, tree, 9)  # a different history before
-    b = [run_episode(other, tree, s).metrics for s in (1, 2, 3)]
+    b = [run_episode(other, tree, s).metrics for s in range(1, 8)]
     assert a == b
     assert any(m["kills"] > 0 for m in a) and any(m["physics_steps"] > 200 for m in a)
 
@@ -84,8 +98,9 @@ env = PlatformerEnv(difficulty=4)
 tree = parse({TREE!r}, env.vocabulary())
 print(json.dumps([run_episode(env, tree, s).metrics for s in (3, 1, 2)]))
 """
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, timeout=60)
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60
+    )
     theirs = json.loads(out.stdout)
     env = PlatformerEnv(difficulty=4)
     tree = parse(TREE, env.vocabulary())
@@ -95,33 +110,42 @@ print(json.dumps([run_episode(env, tree, s).metrics for s in (3, 1, 2)]))
 
 
 def test_an_idle_player_is_stopped_after_the_stall_time():
-    env = PlatformerEnv(stall_time=2.0, level="""
+    env = PlatformerEnv(
+        stall_time=2.0,
+        level="""
     ..............................
     ..M..........................F
     ##############################
-    """)
+    """,
+    )
     r = run_episode(env, parse("idle"), 0)
     assert r.metrics["completed"] == 0.0 and r.metrics["deaths"] == 0.0
     assert 2.0 <= r.metrics["sim_time"] < 2.0 + 2 * env.steps_per_tick / env.physics_hz
 
 
 def test_slow_progress_is_not_a_stall_but_the_time_limit_ends_it():
-    env = PlatformerEnv(stall_time=2.0, time_limit=4.0, level="""
+    env = PlatformerEnv(
+        stall_time=2.0,
+        time_limit=4.0,
+        level="""
     ..........................................................................
     ..M......................................................................F
     ##########################################################################
-    """)
+    """,
+    )
     r = run_episode(env, parse("move_right"), 0)
     assert r.metrics["completed"] == 0.0 and r.metrics["distance"] > 15
     assert r.metrics["sim_time"] == pytest.approx(4.0, abs=0.07)
 
 
 def test_reaching_the_flag_wins_with_time_left():
-    env = PlatformerEnv(level="""
+    env = PlatformerEnv(
+        level="""
     ............
     ..M......F..
     ############
-    """)
+    """
+    )
     r = run_episode(env, parse("run_right"), 0)
     m = r.metrics
     assert m["completed"] == 1.0 and m["distance"] == pytest.approx(9 - 2.5)
@@ -137,11 +161,13 @@ def test_weights_change_the_fitness():
 
 
 def test_action_statuses():
-    env = PlatformerEnv(level="""
+    env = PlatformerEnv(
+        level="""
     ........
     ..M....F
     ########
-    """)
+    """
+    )
     env.reset(seed=0)
     leaves = env.leaves()
     assert leaves["move_right"]() is Status.RUNNING

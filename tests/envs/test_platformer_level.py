@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from evobt.envs.platformer.level import (
     Level,
     PhysicsParams,
@@ -19,8 +18,9 @@ def test_generated_levels_are_passable_at_every_difficulty(difficulty):
     for seed in range(40):
         level = generate_level(seed, difficulty, 100)
         assert check_passable(level, P) == []
-        assert level.width == 100 and level.enemies == tuple(sorted(level.enemies,
-                                                                     key=lambda e: e.col))
+        assert level.width == 100 and level.enemies == tuple(
+            sorted(level.enemies, key=lambda e: e.col)
+        )
 
 
 def test_generated_features_respect_the_jump_limits():

@@ -84,8 +84,9 @@ def test_a_jump_reaches_the_top_of_the_tallest_generated_step():
     rise = PhysicsParams().max_rise
     rows = ["." * 24 for _ in range(rise + 4)]
     rows += ["..M" + "." * 7 + "#" * 14]
-    rows = [r[:10] + ("#" * 14 if i >= len(rows) - rise - 1 else r[10:]) for i, r in
-            enumerate(rows)]
+    rows = [
+        r[:10] + ("#" * 14 if i >= len(rows) - rise - 1 else r[10:]) for i, r in enumerate(rows)
+    ]
     rows[-rise - 2] = rows[-rise - 2][:22] + "F."
     rows += ["#" * 24, "#" * 24]
     env = make("\n".join(rows))

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from evobt.envs.platformer.env import PlatformerEnv
 from evobt.envs.platformer.sensors import cell_offsets
 
@@ -51,12 +50,14 @@ def test_named_conditions_on_the_layout():
 
 
 def test_wall_pit_and_ceiling_conditions():
-    env = PlatformerEnv(level="""
+    env = PlatformerEnv(
+        level="""
     ..........
     ..B.......
     ..M#..#..F
     ####..####
-    """)
+    """
+    )
     env.reset(seed=0)
     leaves = env.leaves()
     assert leaves["wall_ahead"]() is True
@@ -67,11 +68,13 @@ def test_wall_pit_and_ceiling_conditions():
 
 
 def test_cells_left_of_the_map_are_wall():
-    env = PlatformerEnv(level="""
+    env = PlatformerEnv(
+        level="""
     ......
     M....F
     ######
-    """)
+    """
+    )
     env.reset(seed=0)
     cells = conditions(env, "obstacle_in_cell_")
     assert {0, 1, 5, 6, 10, 11, 15, 16, 20, 21} <= cells  # columns -2 and -1
@@ -79,12 +82,15 @@ def test_cells_left_of_the_map_are_wall():
 
 
 def test_the_enemy_cell_follows_the_enemy():
-    env = PlatformerEnv(level="""
+    env = PlatformerEnv(
+        level="""
     ............
     ............
     ..M...E....F
     ############
-    """, stall_time=100.0)
+    """,
+        stall_time=100.0,
+    )
     env.reset(seed=0)
     assert conditions(env, "enemy_in_cell_") == set()  # 4 columns right: outside 5 x 5
     seen = []
