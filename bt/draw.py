@@ -1,0 +1,378 @@
+"""Behaviour trees drawn as pictures in the lecture's look.
+
+Shapes: Sequence ``→`` and Fallback ``?`` (and their memory forms ``→*`` / ``?*``, Parallel
+``⇉ K``) are small square boxes holding the symbol; decorators (``not``, ``repeat 3`` ...) are
+hexagons with their label; with a vocabulary, conditions are ovals and actions rectangles. A
+leaf the vocabulary does not know, or any leaf when no vocabulary is given, is drawn as a grey
+rounded box: the drawing never guesses a leaf's kind from its name.
+
+The layout is a tidy tree (each subtree is packed as close to its left neighbour as its
+contour allows, parents centred over their children); the picture grows with the tree, so
+trees of 50+ nodes stay readable. Everything is drawn with Pillow, headless.
+
+:class:`TreeDrawing` computes the layout once; :meth:`TreeDrawing.image` paints it, and
+:class:`StatusPainter` recolours the nodes of an already painted tree cheaply (replays).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from evobt.bt.ascii_tree import node_label
+from evobt.bt.nodes import (
+    Fallback,
+    FallbackMem,
+    Leaf,
+    Node,
+    Parallel,
+    SequenceMem,
+)
+from evobt.bt.nodes import Sequence as SequenceNode
+from evobt.bt.status import Status
+from evobt.bt.vocabulary import Vocabulary
+from PIL import Image, ImageDraw, ImageFont
+
+RGB = tuple[int, int, int]
+
+#: node shape names
+CONTROL, DECORATOR, CONDITION, ACTION, UNKNOWN = (
+    "control",
+    "decorator",
+    "condition",
+    "action",
+    "unknown",
+)
+
+#: fills of the static drawing, by shape
+SHAPE_FILL: dict[str, RGB] = {
+    CONTROL: (255, 255, 255),
+    DECORATOR: (243, 238, 250),
+    CONDITION: (232, 242, 255),
+    ACTION: (255, 246, 224),
+    UNKNOWN: (238, 238, 238),
+}
+#: fills of a replay: the status a node returned in this tick, grey when it was not ticked
+STATUS_FILL: dict[Status, RGB] = {
+    Status.SUCCESS: (110, 200, 110),
+    Status.FAILURE: (235, 100, 90),
+    Status.RUNNING: (250, 180, 60),
+}
+NOT_TICKED: RGB = (225, 225, 225)
+INK: RGB = (30, 30, 30)
+GREY_INK: RGB = (120, 120, 120)
+EDGE: RGB = (150, 150, 150)
+TICKED_EDGE: RGB = (40, 40, 40)
+
+# Geometry at scale 1, in pixels.
+_FONT_PX = 13
+_NODE_H = 30
+_LEVEL_H = 72
+_GAP = 14
+_MARGIN = 16
+
+
+@lru_cache(maxsize=32)
+def font(size: int) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
+    """DejaVu Sans (shipped with matplotlib, has ``→`` and ``⇉``) at ``size`` pixels."""
+    try:
+        import matplotlib
+
+        path = Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf"
+        return ImageFont.truetype(str(path), size)
+    except (ImportError, OSError):  # pragma: no cover - matplotlib is a dependency
+        return ImageFont.load_default(size)
+
+
+def shape_of(node: Node, vocabulary: Vocabulary | None) -> str:
+    """The shape a node is drawn with (see the module docstring)."""
+    if isinstance(node, Leaf):
+        if vocabulary is not None and vocabulary.is_condition(node.name):
+            return CONDITION
+        if vocabulary is not None and vocabulary.is_action(node.name):
+            return ACTION
+        return UNKNOWN
+    if isinstance(node, (SequenceNode, Fallback, SequenceMem, FallbackMem, Parallel)):
+        return CONTROL
+    return DECORATOR
+
+
+def label_of(node: Node) -> str:
+    """The text inside a node's shape."""
+    if isinstance(node, Leaf):
+        return node.name
+    return node_label(node, None, unicode=True)
+
+
+@dataclass(frozen=True)
+class NodeBox:
+    """One node of a layout: its preorder index, shape, label and box (pixels at scale 1:
+    centre ``cx, cy``, size ``w, h``), and its parent's preorder index (-1 for the root)."""
+
+    index: int
+    parent: int
+    shape: str
+    label: str
+    cx: float
+    cy: float
+    w: float
+    h: float
+
+
+def _node_width(shape: str, label: str) -> float:
+    text = font(_FONT_PX).getlength(label)
+    pad = {CONTROL: 14, DECORATOR: 26, CONDITION: 30, ACTION: 16, UNKNOWN: 18}[shape]
+    return max(float(_NODE_H), text + pad)
+
+
+def layout(tree: Node, vocabulary: Vocabulary | None = None) -> list[NodeBox]:
+    """A tidy layout of ``tree``: one :class:`NodeBox` per node, in preorder, with the top-left
+    of the drawing at (0, 0) (margins included)."""
+    # identical subtrees may be one shared object: number positions by walking the tree
+    shapes: list[str] = []
+    labels: list[str] = []
+    widths: list[float] = []
+    parents: list[int] = []
+    depths: list[int] = []
+    children: list[list[int]] = []
+
+    def number(node: Node, parent: int, d: int) -> int:
+        i = len(shapes)
+        shape = shape_of(node, vocabulary)
+        label = label_of(node)
+        shapes.append(shape)
+        labels.append(label)
+        widths.append(_node_width(shape, label))
+        parents.append(parent)
+        depths.append(d)
+        children.append([])
+        for c in node.children:
+            children[i].append(number(c, i, d + 1))
+        return i
+
+    number(tree, -1, 0)
+    rel = [0.0] * len(shapes)  # x offset from the parent's centre
+
+    def place(i: int) -> tuple[list[float], list[float]]:
+        """Left and right contours (per depth below i, relative to i's centre)."""
+        half = widths[i] / 2
+        kids = children[i]
+        if not kids:
+            return [-half], [half]
+        acc_l: list[float] = []
+        acc_r: list[float] = []
+        xs: list[float] = []
+        for k in kids:
+            lc, rc = place(k)
+            if not xs:
+                x = 0.0
+            else:
+                common = min(len(acc_r), len(lc))
+                x = max(acc_r[d] - lc[d] + _GAP for d in range(common))
+            xs.append(x)
+            for d in range(len(lc)):
+                if d < len(acc_l):
+                    acc_l[d] = min(acc_l[d], lc[d] + x)
+                    acc_r[d] = max(acc_r[d], rc[d] + x)
+                else:
+                    acc_l.append(lc[d] + x)
+                    acc_r.append(rc[d] + x)
+        mid = (xs[0] + xs[-1]) / 2
+        for k, x in zip(kids, xs, strict=True):
+            rel[k] = x - mid
+        return [-half] + [v - mid for v in acc_l], [half] + [v - mid for v in acc_r]
+
+    left, _right = place(0)
+    absx = [0.0] * len(shapes)
+    for i in range(1, len(shapes)):  # parents come before children in preorder
+        absx[i] = absx[parents[i]] + rel[i]
+    x0 = min(absx[i] - widths[i] / 2 for i in range(len(shapes)))
+    return [
+        NodeBox(
+            index=i,
+            parent=parents[i],
+            shape=shapes[i],
+            label=labels[i],
+            cx=absx[i] - x0 + _MARGIN,
+            cy=_MARGIN + _NODE_H / 2 + depths[i] * _LEVEL_H,
+            w=widths[i],
+            h=float(_NODE_H),
+        )
+        for i in range(len(shapes))
+    ]
+
+
+class TreeDrawing:
+    """A tree's layout, paintable at any scale (1.0: 13 px text, 30 px high nodes)."""
+
+    def __init__(
+        self, tree: Node, vocabulary: Vocabulary | None = None, scale: float = 1.0
+    ) -> None:
+        if scale <= 0:
+            raise ValueError(f"scale must be > 0, got {scale!r}")
+        self.tree = tree
+        self.vocabulary = vocabulary
+        self.scale = float(scale)
+        self.boxes = layout(tree, vocabulary)
+        w = max(b.cx + b.w / 2 for b in self.boxes) + _MARGIN
+        h = max(b.cy + b.h / 2 for b in self.boxes) + _MARGIN
+        self.natural_size = (w, h)
+        self.size = (max(1, round(w * scale)), max(1, round(h * scale)))
+
+    @classmethod
+    def fitting(
+        cls,
+        tree: Node,
+        vocabulary: Vocabulary | None,
+        max_width: int,
+        max_height: int,
+        max_scale: float = 1.0,
+    ) -> TreeDrawing:
+        """The drawing scaled down (never up beyond ``max_scale``) to fit the box."""
+        d = cls(tree, vocabulary, 1.0)
+        w, h = d.natural_size
+        scale = min(max_scale, max_width / w, max_height / h)
+        return cls(tree, vocabulary, scale) if scale != 1.0 else d
+
+    def _box(self, b: NodeBox) -> tuple[int, int, int, int]:
+        s = self.scale
+        return (
+            round((b.cx - b.w / 2) * s),
+            round((b.cy - b.h / 2) * s),
+            round((b.cx + b.w / 2) * s),
+            round((b.cy + b.h / 2) * s),
+        )
+
+    def edge(self, child: NodeBox) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The line from ``child``'s parent's bottom centre to ``child``'s top centre."""
+        p = self.boxes[child.parent]
+        s = self.scale
+        return (p.cx * s, (p.cy + p.h / 2) * s), (child.cx * s, (child.cy - child.h / 2) * s)
+
+    def line_width(self, base: float = 1.5) -> int:
+        return max(1, round(base * self.scale))
+
+    def draw_shape(
+        self, draw: ImageDraw.ImageDraw, b: NodeBox, fill: RGB | None, outline: RGB | None
+    ) -> None:
+        """Paint one node's shape (``fill`` or ``outline`` None: leave that part out)."""
+        x0, y0, x1, y1 = self._box(b)
+        lw = self.line_width() if outline is not None else 0
+        ink = outline
+        if outline is not None and b.shape == UNKNOWN:
+            ink = GREY_INK
+        if b.shape == CONDITION:
+            draw.ellipse((x0, y0, x1, y1), fill=fill, outline=ink, width=lw)
+        elif b.shape == ACTION or b.shape == CONTROL:
+            draw.rectangle((x0, y0, x1, y1), fill=fill, outline=ink, width=lw)
+        elif b.shape == UNKNOWN:
+            r = max(2, round(9 * self.scale))
+            draw.rounded_rectangle((x0, y0, x1, y1), r, fill=fill, outline=ink, width=lw)
+        else:
+            cut = min((x1 - x0) / 3, (y1 - y0) / 2)
+            ym = (y0 + y1) / 2
+            pts = [
+                (x0, ym),
+                (x0 + cut, y0),
+                (x1 - cut, y0),
+                (x1, ym),
+                (x1 - cut, y1),
+                (x0 + cut, y1),
+            ]
+            draw.polygon(pts, fill=fill, outline=ink, width=lw)
+
+    def draw_label(self, draw: ImageDraw.ImageDraw, b: NodeBox) -> None:
+        size = max(6, round(_FONT_PX * self.scale * (1.35 if b.shape == CONTROL else 1.0)))
+        if b.shape == CONTROL and len(b.label) > 2:
+            size = max(6, round(_FONT_PX * self.scale))
+        s = self.scale
+        draw.text((b.cx * s, b.cy * s), b.label, fill=INK, font=font(size), anchor="mm")
+
+    def image(
+        self,
+        fills: Sequence[RGB] | Mapping[int, RGB] | None = None,
+        background: RGB = (255, 255, 255),
+    ) -> Image.Image:
+        """The painted tree; ``fills`` by preorder index (default: the shape's fill)."""
+        img = Image.new("RGB", self.size, background)
+        draw = ImageDraw.Draw(img)
+        for b in self.boxes[1:]:
+            draw.line(self.edge(b), fill=EDGE, width=self.line_width())
+        for b in self.boxes:
+            fill = SHAPE_FILL[b.shape] if fills is None else fills[b.index]
+            self.draw_shape(draw, b, fill, INK)
+            self.draw_label(draw, b)
+        return img
+
+
+class StatusPainter:
+    """Recolours a drawn tree by tick statuses without laying it out or drawing text again.
+
+    The base picture (edges, grey nodes), one mask per node and an overlay (outlines and
+    labels) are made once; :meth:`paint` pastes status colours through the masks of the ticked
+    nodes, darkens the edges between ticked nodes and lays the overlay on top.
+    """
+
+    def __init__(self, drawing: TreeDrawing, background: RGB = (255, 255, 255)) -> None:
+        self.drawing = drawing
+        self.base = drawing.image([NOT_TICKED] * len(drawing.boxes), background).convert("RGBA")
+        self.overlay = Image.new("RGBA", drawing.size, (0, 0, 0, 0))
+        od = ImageDraw.Draw(self.overlay)
+        self.masks: list[tuple[tuple[int, int, int, int], Image.Image]] = []
+        for b in drawing.boxes:
+            drawing.draw_shape(od, b, None, INK)
+            drawing.draw_label(od, b)
+            x0, y0, x1, y1 = drawing._box(b)
+            mask = Image.new("L", (x1 - x0 + 1, y1 - y0 + 1), 0)
+            shifted = NodeBox(
+                b.index,
+                b.parent,
+                b.shape,
+                b.label,
+                b.cx - x0 / drawing.scale,
+                b.cy - y0 / drawing.scale,
+                b.w,
+                b.h,
+            )
+            drawing.draw_shape(ImageDraw.Draw(mask), shifted, 255, None)  # type: ignore[arg-type]
+            self.masks.append(((x0, y0, x1 + 1, y1 + 1), mask))
+
+    def paint(self, trace: Sequence[tuple[int, Status]]) -> Image.Image:
+        """The tree with the nodes of ``trace`` ((preorder index, status) pairs of one tick)
+        filled by status; nodes not ticked stay grey. Returns an RGB image."""
+        img = self.base.copy()
+        status = dict(trace)
+        if status:
+            draw = ImageDraw.Draw(img)
+            for b in self.drawing.boxes[1:]:
+                if b.index in status and b.parent in status:
+                    draw.line(
+                        self.drawing.edge(b), fill=TICKED_EDGE, width=self.drawing.line_width(3.0)
+                    )
+            for i, s in status.items():
+                box, mask = self.masks[i]
+                img.paste(STATUS_FILL[s], box, mask)
+        img.alpha_composite(self.overlay)
+        return img.convert("RGB")
+
+
+def draw_tree(
+    tree: Node,
+    out_path: str | Path,
+    vocabulary: Vocabulary | None = None,
+    *,
+    scale: float = 1.5,
+) -> Path:
+    """Write ``tree`` as a PNG picture to ``out_path`` (see the module docstring for the look).
+
+    ``scale`` 1.0 draws 13 px text; the picture's size follows the tree. Returns the path.
+    """
+    path = Path(out_path)
+    if path.suffix.lower() != ".png":
+        raise ValueError(f"{path}: a tree picture is written as PNG; use a .png file name")
+    img = TreeDrawing(tree, vocabulary, scale).image()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    img.save(path, format="PNG", optimize=True)
+    return path
