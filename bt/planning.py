@@ -39,6 +39,8 @@ from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary
 
 DEFAULT_MAX_DEPTH = 10
+#: size limit of a planned tree (nodes, about); beyond it planning fails with PlanningError
+MAX_NODES = 200_000
 FORMS = ("explicit", "implicit")
 
 
@@ -226,12 +228,18 @@ def _new_cond(
     return c
 
 
-def _expand_all(c: _Cond, domain: _Domain, max_depth: int) -> None:
+def _expand_all(c: _Cond, domain: _Domain, max_depth: int, budget: list[int]) -> None:
     if _expandable(c, domain, max_depth):
         _expand_one(c, domain, max_depth)
+        budget[0] -= sum(2 + len(w.pres) for w in c.ways)
+        if budget[0] < 0:
+            raise PlanningError(
+                f"the backward-chained tree exceeds {MAX_NODES} nodes at max_depth={max_depth};"
+                " lower max_depth"
+            )
     for w in c.ways:
         for p in w.pres:
-            _expand_all(p, domain, max_depth)
+            _expand_all(p, domain, max_depth, budget)
 
 
 def _breaks(c: _Cond) -> frozenset[str]:
@@ -442,8 +450,9 @@ def _planned(
     domain = _domain(actions)
     names = _check_goals(goals, domain, conditions)
     roots = [_new_cond(g, 1, frozenset(), domain, max_depth) for g in names]
+    budget = [MAX_NODES]
     for r in roots:
-        _expand_all(r, domain, max_depth)
+        _expand_all(r, domain, max_depth, budget)
     conflicts: list[Conflict] = []
     roots = _resolve_goals(roots, conflicts)
     return roots, conflicts
@@ -515,8 +524,9 @@ def find_conflicts(
     _check_depth(max_depth)
     domain = _domain(actions)
     roots = [_Cond(g, 1, frozenset()) for g in _check_goals(goals, domain, conditions)]
+    budget = [MAX_NODES]
     for r in roots:
-        _expand_all(r, domain, max_depth)
+        _expand_all(r, domain, max_depth, budget)
     found: list[tuple[str, str, str]] = []
 
     def actions_in(c: _Cond) -> list[ActionTemplate]:

@@ -219,3 +219,15 @@ def test_plan_is_identical_across_processes():
         for seed in ("1", "2")
     }
     assert len(outs) == 1
+
+
+def test_exploding_plans_fail_with_a_size_error_instead_of_hanging():
+    facts = [f"f{i}" for i in range(14)]
+    acts = [
+        A(f"a{i}_{j}", (facts[(i + 1 + j) % 14], facts[(i + 2 + j) % 14]), facts[i])
+        for i in range(14)
+        for j in range(2)
+    ]
+    with pytest.raises(PlanningError, match="exceeds 200000 nodes at max_depth=12"):
+        plan("f0", acts, max_depth=12)
+    assert bt.size(plan("f0", acts, max_depth=4)) < 1000
