@@ -1,0 +1,339 @@
+"""One episode of a tree as an animated GIF (``evobt replay``): the world and the tree at work.
+
+Each frame shows the world (``env.render``) on the left and the tree on the right, where the
+nodes ticked in that tick are filled by the status they returned (green success, red failure,
+orange running) and the nodes not ticked are grey; the edges between ticked nodes are dark.
+The header names the tick, the root's status and the episode.
+
+Frames: one every ``every`` ticks, starting with the first tick, plus the last tick when it is
+not already one of them; so an episode of ``T`` ticks gives :func:`frame_count` ``(T, every)``
+= ``ceil(T / every)``, plus one when ``every`` does not divide ``T - 1``. The tree is laid out
+and drawn once; each frame only recolours it.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from evobt.bt.draw import NOT_TICKED, STATUS_FILL, StatusPainter, TreeDrawing, font
+from evobt.bt.nodes import Node
+from evobt.bt.status import Status
+from evobt.envs.base import BTEnv
+from PIL import Image, ImageDraw
+
+BACKGROUND = (250, 250, 250)
+_HEADER_H = 30
+_LEGEND_H = 26
+_PAD = 10
+
+
+def frame_ticks(total_ticks: int, every: int) -> list[int]:
+    """The ticks (1-based) that get a frame in an episode of ``total_ticks`` ticks."""
+    if every < 1:
+        raise ValueError(f"every must be >= 1, got {every}")
+    ticks = list(range(1, total_ticks + 1, every))
+    if total_ticks >= 1 and ticks[-1] != total_ticks:
+        ticks.append(total_ticks)
+    return ticks
+
+
+def frame_count(total_ticks: int, every: int) -> int:
+    """How many frames :func:`replay` writes for an episode of ``total_ticks`` ticks."""
+    return len(frame_ticks(total_ticks, every))
+
+
+@dataclass(frozen=True)
+class ReplayResult:
+    """What a replay did: the GIF path (None when not written), frame and tick counts, the
+    episode's seed, metrics and task fitness."""
+
+    path: Path | None
+    frames: int
+    ticks: int
+    seed: int
+    metrics: dict[str, float]
+    fitness: float
+
+
+class FrameComposer:
+    """Lays a world frame and the recoloured tree side by side with a header and a legend."""
+
+    def __init__(
+        self,
+        tree: Node,
+        env: BTEnv,
+        world_size: tuple[int, int] = (480, 270),
+        tree_max_size: tuple[int, int] = (760, 540),
+    ) -> None:
+        self.world_size = world_size
+        ww, wh = world_size
+        tw_max, th_max = tree_max_size
+        th_max = max(th_max, wh)
+        drawing = TreeDrawing.fitting(tree, env.vocabulary(), tw_max, th_max, max_scale=1.2)
+        self.painter = StatusPainter(drawing, background=BACKGROUND)
+        tw, th = drawing.size
+        body_h = max(wh, th)
+        self.size = (_PAD + ww + _PAD + max(tw, 200) + _PAD, _HEADER_H + body_h + _LEGEND_H)
+        self.world_at = (_PAD, _HEADER_H + (body_h - wh) // 2)
+        self.tree_at = (_PAD + ww + _PAD, _HEADER_H + (body_h - th) // 2)
+        self.background = Image.new("RGB", self.size, BACKGROUND)
+        self._draw_legend(ImageDraw.Draw(self.background))
+
+    def _draw_legend(self, draw: ImageDraw.ImageDraw) -> None:
+        f = font(12)
+        x = self.tree_at[0]
+        y = self.size[1] - _LEGEND_H + 6
+        items = [
+            (STATUS_FILL[Status.SUCCESS], "success"),
+            (STATUS_FILL[Status.FAILURE], "failure"),
+            (STATUS_FILL[Status.RUNNING], "running"),
+            (NOT_TICKED, "not ticked"),
+        ]
+        for colour, text in items:
+            draw.rectangle((x, y, x + 14, y + 14), fill=colour, outline=(60, 60, 60))
+            draw.text((x + 19, y + 7), text, fill=(30, 30, 30), font=f, anchor="lm")
+            x += 30 + round(f.getlength(text))
+
+    def compose(
+        self, world: np.ndarray, trace: list[tuple[int, Status]], header: str
+    ) -> Image.Image:
+        """One frame: ``world`` (H x W x 3 uint8), the tree coloured by ``trace``, ``header``."""
+        img = self.background.copy()
+        frame = Image.fromarray(np.ascontiguousarray(world[..., :3]).astype(np.uint8), "RGB")
+        if frame.size != self.world_size:
+            frame = frame.resize(self.world_size)
+        img.paste(frame, self.world_at)
+        img.paste(self.painter.paint(trace), self.tree_at)
+        draw = ImageDraw.Draw(img)
+        draw.text((_PAD, _HEADER_H // 2), header, fill=(20, 20, 20), font=font(15), anchor="lm")
+        return img
+
+
+def _root_status(trace: list[tuple[int, Status]]) -> str:
+    for i, s in trace:
+        if i == 0:
+            return s.name
+    return "-"
+
+
+def replay(
+    tree: Node,
+    env: BTEnv,
+    seed: int,
+    out_path: str | Path | None = "replay.gif",
+    *,
+    every: int = 1,
+    fps: float | None = None,
+    world_size: tuple[int, int] = (480, 270),
+    title: str = "",
+    on_frame: Callable[[Image.Image], None] | None = None,
+) -> ReplayResult:
+    """Run one episode of ``tree`` in ``env`` with seed ``seed`` and write it as a GIF.
+
+    ``every``: a frame every K ticks (plus the last tick). ``fps``: frames per second of the
+    GIF (default: the episode's real time, ``ticks per second / every``, within 1..50); the
+    last frame is held for 2 s. ``on_frame`` receives each frame as it is made (live view).
+    ``out_path`` None: no file. Deterministic: the same inputs give the same frames.
+    """
+    from evobt.envs.episode import run_episode
+
+    if every < 1:
+        raise ValueError(f"--every must be >= 1, got {every}")
+    if fps is not None and not 0 < fps <= 100:
+        raise ValueError(f"--fps must be in (0, 100], got {fps}")
+    path = None if out_path is None else Path(out_path)
+    if path is not None and path.suffix.lower() != ".gif":
+        raise ValueError(f"{path}: a replay is written as a GIF; use a .gif file name")
+    composer = FrameComposer(tree, env, world_size)
+    frames: list[Image.Image] = []
+    state: dict[str, Any] = {"tick": 0, "last": [], "framed": 0}
+    where = f"{title}  seed {seed}" if title else f"seed {seed}"
+
+    def header(tick: int, trace: list[tuple[int, Status]], end: str = "") -> str:
+        return f"tick {tick:4d}   root {_root_status(trace):8s}  {where}{end}"
+
+    def keep(frame: Image.Image) -> None:
+        frames.append(frame)
+        if on_frame is not None:
+            on_frame(frame)
+
+    def on_tick(e: BTEnv, runner: Any) -> None:
+        state["tick"] += 1
+        t = state["tick"]
+        trace = list(runner.last_trace)
+        state["last"] = trace
+        if (t - 1) % every == 0:
+            keep(composer.compose(e.render(*world_size), trace, header(t, trace)))
+            state["framed"] = t
+
+    result = run_episode(env, tree, seed, trace=True, on_tick=on_tick)
+    ticks = state["tick"]
+    end = f"   end: fitness {result.fitness:.3f}"
+    if ticks and state["framed"] != ticks:
+        keep(
+            composer.compose(
+                env.render(*world_size), state["last"], header(ticks, state["last"], end)
+            )
+        )
+    elif frames:  # the last tick already has a frame: redo it with the end note
+        frames[-1] = composer.compose(
+            env.render(*world_size), state["last"], header(ticks, state["last"], end)
+        )
+    if path is not None and frames:
+        if fps is None:
+            fps = real_time_fps(env, every)
+        ms = max(20, round(1000 / fps))
+        durations = [ms] * (len(frames) - 1) + [max(ms, 2000)]
+        path.parent.mkdir(parents=True, exist_ok=True)
+        frames[0].save(
+            path,
+            save_all=True,
+            append_images=frames[1:],
+            duration=durations,
+            loop=0,
+            optimize=False,
+        )
+    return ReplayResult(
+        path=path if frames else None,
+        frames=len(frames),
+        ticks=ticks,
+        seed=seed,
+        metrics=dict(result.metrics),
+        fitness=result.fitness,
+    )
+
+
+# -- inputs ------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ReplayTarget:
+    """What to replay: the tree, its environment, and a label for the header."""
+
+    tree: Node
+    env: BTEnv
+    label: str
+    default_gif: Path
+
+
+def load_target(
+    target: str,
+    env_name: str | None = None,
+    env_options: Mapping[str, Any] | None = None,
+) -> ReplayTarget:
+    """A run folder (its ``best.bt`` in its configured env; ``env_options`` override the
+    config's) or a tree (file or text) in ``env_name``. Raises ValueError/FileNotFoundError
+    naming what is wrong."""
+    from evobt.envs.registry import make
+    from evobt.evo.cli import UserError, load_tree
+
+    p = Path(target)
+    opts = dict(env_options or {})
+    if p.is_dir():
+        from evobt.evo import runfolder
+        from evobt.evo.config import env_options as config_env_options
+
+        if env_name:
+            raise UserError(
+                f"{p} is a run folder: its config.toml sets the environment; drop --env "
+                "(use --env-opt KEY=VALUE to change an option)"
+            )
+        cfg = runfolder.read_config(p)
+        best = p / "best.bt"
+        if not best.is_file():
+            raise FileNotFoundError(
+                f"{p}: no best.bt; the run has not finished a generation yet (or this is not "
+                "an evobt run folder)"
+            )
+        name = cfg["env"]["name"]
+        env = _make(make, name, {**config_env_options(cfg), **opts})
+        tree = load_tree(str(best), env.vocabulary())
+        return ReplayTarget(tree, env, f"{cfg['name']} best", p / "replay.gif")
+    if not env_name:
+        raise UserError(
+            f"{target!r} is not a run folder: give the environment of the tree with --env "
+            "(fetch or platformer)"
+        )
+    env = _make(make, env_name, opts)
+    tree = load_tree(target, env.vocabulary())
+    return ReplayTarget(tree, env, p.stem if p.is_file() else "tree", Path("replay.gif"))
+
+
+def _make(make: Callable[..., BTEnv], name: str, opts: dict[str, Any]) -> BTEnv:
+    from evobt.evo.cli import UserError
+
+    try:
+        return make(name, **opts)
+    except (TypeError, ValueError) as e:
+        raise UserError(f"environment {name!r}: {e}") from None
+
+
+def episode_seed(env: BTEnv, seed: int | None, level: int | None, split: str = "test") -> int:
+    """The episode seed: ``seed`` itself, or the ``level``-th (0-based) seed of ``split``
+    (default: the first held-out level)."""
+    if seed is not None and level is not None:
+        raise ValueError("give --seed or --level, not both")
+    if seed is not None:
+        return seed
+    k = 0 if level is None else level
+    if k < 0:
+        raise ValueError(f"--level must be >= 0, got {k}")
+    return env.seeds(split, k + 1)[k]
+
+
+# -- live window --------------------------------------------------------------------------------
+
+
+def has_display() -> bool:
+    """Whether a window can be opened (an X11 or Wayland display on Linux; always elsewhere)."""
+    if sys.platform.startswith("linux") or "bsd" in sys.platform:
+        return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return True
+
+
+class LiveView:
+    """A matplotlib window that shows frames as they come, at ``fps``."""
+
+    def __init__(self, fps: float) -> None:
+        if not has_display():
+            raise RuntimeError(
+                "--show needs a display, and none is set (DISPLAY / WAYLAND_DISPLAY are empty); "
+                "write a GIF with -o FILE.gif instead"
+            )
+        import matplotlib.pyplot as plt
+
+        if plt.get_backend().lower() in ("agg", "pdf", "svg", "ps", "cairo", "template"):
+            raise RuntimeError(
+                f"--show needs an interactive matplotlib backend, but the backend is "
+                f"{plt.get_backend()!r} (set MPLBACKEND=TkAgg or QtAgg, or install tkinter)"
+            )
+        self.plt = plt
+        self.interval = 1.0 / fps
+        self.fig, self.ax = plt.subplots()
+        self.fig.canvas.manager.set_window_title("evobt replay")
+        self.ax.set_axis_off()
+        self.image: Any = None
+
+    def __call__(self, frame: Image.Image) -> None:
+        arr = np.asarray(frame)
+        if self.image is None:
+            self.image = self.ax.imshow(arr)
+            self.fig.set_size_inches(arr.shape[1] / 100, arr.shape[0] / 100)
+            self.fig.tight_layout(pad=0)
+        else:
+            self.image.set_data(arr)
+        self.plt.pause(self.interval)
+
+    def close(self) -> None:
+        self.plt.show()  # keep the last frame up until the user closes the window
+
+
+def real_time_fps(env: BTEnv, every: int) -> float:
+    """Frames per second at which a replay runs at the episode's real time."""
+    return min(50.0, max(1.0, env.physics_hz / env.steps_per_tick / every))

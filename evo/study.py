@@ -1,0 +1,323 @@
+"""Several configs, several seeds each: ``evobt study``.
+
+Each config is run for ``seeds`` seeds (seed = the config's ``seed`` + i, i = 0..N-1) into
+``OUT/<config name>/seed-<seed>/``, an ordinary run folder. Runs are spread over a process
+pool of whole runs (``workers`` processes); inside a run the fitness evaluations are serial,
+so no pool is nested in another. A run depends only on its config and seed, and the serial
+backend gives the same results as the process and dask ones, so a study's numbers are the
+same whatever ``workers`` is. Running a study again continues it: a run folder that already
+holds a checkpoint is resumed (to the configured generations) instead of started anew.
+
+The study folder then gets the comparison plots (``fitness_generation.png``,
+``fitness_evaluations.png``), a per-run table ``runs.csv`` and the summary per config
+``summary.csv`` / ``summary.md``: median fitness evaluations until the best training fitness
+first reached ``threshold`` (runs that never reached it count as infinitely late, so the
+median is "not reached" when half the runs or more never got there), final training and
+held-out fitness of the best (median and interquartile range) and the best tree's size.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of a study: config file, overrides (seed and serial evaluation included),
+    run folder and label."""
+
+    config: str
+    overrides: tuple[str, ...]
+    run_dir: str
+    label: str
+    seed: int
+
+
+@dataclass(frozen=True)
+class RunRow:
+    """The numbers of one finished run (NaN when not available)."""
+
+    label: str
+    seed: int
+    run_dir: str
+    generations: int
+    total_evaluations: float
+    evaluations_to_threshold: float
+    final_best: float
+    final_heldout: float
+    final_size: float
+    wall_seconds: float
+
+
+def plan_study(
+    configs: Sequence[str | Path],
+    seeds: int,
+    out_dir: str | Path,
+    overrides: Sequence[str] = (),
+) -> list[RunSpec]:
+    """The runs of a study, config by config and seed by seed. Validates every config."""
+    from evobt.evo.config import load_config
+
+    if seeds < 1:
+        raise ValueError(f"--seeds must be >= 1, got {seeds}")
+    if not configs:
+        raise ValueError("no config given")
+    specs: list[RunSpec] = []
+    labels: dict[str, str] = {}
+    for path in configs:
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"{path}: no such config file")
+        cfg = load_config(path, list(overrides))
+        label = cfg["name"]
+        if label in labels:
+            raise ValueError(
+                f"{path} and {labels[label]} are both named {label!r}: give each config of a "
+                'study its own name = "..."'
+            )
+        labels[label] = str(path)
+        for i in range(seeds):
+            seed = cfg["seed"] + i
+            specs.append(
+                RunSpec(
+                    config=str(path),
+                    overrides=(*overrides, f"seed={seed}", 'evaluation.backend="serial"'),
+                    run_dir=str(Path(out_dir) / label / f"seed-{seed}"),
+                    label=label,
+                    seed=seed,
+                )
+            )
+    return specs
+
+
+def run_one(spec: RunSpec) -> str:
+    """Run (or continue) one run of a study in this process; returns its run folder."""
+    from evobt.evo import runfolder
+    from evobt.evo.config import load_config
+    from evobt.evo.engine import Evolution
+
+    d = Path(spec.run_dir)
+    if (d / "checkpoint.pkl").is_file():
+        cfg = load_config(spec.config, list(spec.overrides))
+        evo = Evolution.resume(d, progress=False)
+        evo.cfg["evaluation"]["backend"] = "serial"
+        evo.run(cfg["generations"])
+        return str(d)
+    cfg = load_config(spec.config, list(spec.overrides))
+    d = runfolder.new_run_dir(cfg, d)
+    Evolution(cfg, d, progress=False).run()
+    return str(d)
+
+
+def run_all(
+    specs: Sequence[RunSpec],
+    workers: int = 0,
+    echo: Callable[[str], None] | None = None,
+) -> None:
+    """Run ``specs`` over ``workers`` processes (0: all cores; 1: here, one after another)."""
+    if workers < 0:
+        raise ValueError(f"--workers must be >= 0 (0: all cores), got {workers}")
+    say = echo or (lambda _m: None)
+    n = len(specs)
+    workers = min(n, workers or os.cpu_count() or 1)
+    if workers <= 1:
+        for k, s in enumerate(specs, 1):
+            run_one(s)
+            say(f"study: {k}/{n} done: {s.label} seed {s.seed}")
+        return
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        futures = {pool.submit(run_one, s): s for s in specs}
+        for k, fut in enumerate(as_completed(futures), 1):
+            s = futures[fut]
+            fut.result()  # re-raise a failed run's error here
+            say(f"study: {k}/{n} done: {s.label} seed {s.seed}")
+
+
+def run_row(spec: RunSpec, threshold: float | None) -> RunRow:
+    """The numbers of a finished run."""
+    from evobt.evo.plot import load_run
+
+    log = load_run(spec.run_dir, spec.label).columns
+    best = log["best_fitness"]
+    reached = np.flatnonzero(best >= threshold) if threshold is not None else np.array([])
+    return RunRow(
+        label=spec.label,
+        seed=spec.seed,
+        run_dir=spec.run_dir,
+        generations=int(log["generation"][-1]),
+        total_evaluations=float(log["total_evaluations"][-1]),
+        evaluations_to_threshold=(
+            float(log["total_evaluations"][reached[0]]) if len(reached) else math.nan
+        ),
+        final_best=float(best[-1]),
+        final_heldout=float(log.get("heldout_best", np.array([math.nan]))[-1]),
+        final_size=float(log["best_size"][-1]),
+        wall_seconds=float(np.nansum(log.get("wall_seconds", np.array([0.0])))),
+    )
+
+
+def _quartiles(values: Sequence[float]) -> tuple[float, float, float]:
+    v = np.array([x for x in values if not math.isnan(x)], dtype=float)
+    if len(v) == 0:
+        return math.nan, math.nan, math.nan
+    q1, med, q3 = np.percentile(v, [25, 50, 75])
+    return float(med), float(q1), float(q3)
+
+
+def summarise(rows: Sequence[RunRow], threshold: float | None) -> list[dict[str, Any]]:
+    """One summary row per label (see the module docstring)."""
+    out = []
+    labels = list(dict.fromkeys(r.label for r in rows))
+    for label in labels:
+        rs = [r for r in rows if r.label == label]
+        row: dict[str, Any] = {"config": label, "runs": len(rs)}
+        if threshold is not None:
+            late = [
+                math.inf if math.isnan(r.evaluations_to_threshold) else r.evaluations_to_threshold
+                for r in rs
+            ]
+            med = float(np.median(late))
+            row["threshold"] = threshold
+            row["reached"] = sum(not math.isnan(r.evaluations_to_threshold) for r in rs)
+            row["median_evaluations_to_threshold"] = med if math.isfinite(med) else math.nan
+        for key, attr in (
+            ("final_best", "final_best"),
+            ("final_heldout", "final_heldout"),
+            ("best_size", "final_size"),
+        ):
+            med, q1, q3 = _quartiles([getattr(r, attr) for r in rs])
+            row[f"{key}_median"], row[f"{key}_q1"], row[f"{key}_q3"] = med, q1, q3
+        row["generations"] = min(r.generations for r in rs)
+        row["median_total_evaluations"] = float(np.median([r.total_evaluations for r in rs]))
+        out.append(row)
+    return out
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, float):
+        return "" if math.isnan(v) else f"{v:.6g}"
+    return str(v)
+
+
+def to_csv(rows: Sequence[dict[str, Any]]) -> str:
+    """Rows of dicts as CSV (NaN as an empty cell)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: _cell(v) for k, v in r.items()})
+    return buf.getvalue()
+
+
+def _fmt(v: float, digits: int = 3) -> str:
+    return "–" if math.isnan(v) else f"{v:.{digits}f}"
+
+
+def to_markdown(summary: Sequence[dict[str, Any]], threshold: float | None) -> str:
+    """The summary as a markdown table with medians and [interquartile ranges]."""
+    head = ["config", "runs"]
+    if threshold is not None:
+        head.append(f"median evaluations to fitness ≥ {threshold:g} (reached)")
+    head += [
+        "final training fitness [IQR]",
+        "final held-out fitness [IQR]",
+        "best tree size [IQR]",
+        "generations",
+    ]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in summary:
+        cells = [f"`{s['config']}`", str(s["runs"])]
+        if threshold is not None:
+            med = s["median_evaluations_to_threshold"]
+            first = "not reached" if math.isnan(med) else f"{med:.0f}"
+            cells.append(f"{first} ({s['reached']}/{s['runs']})")
+        for key, digits in (("final_best", 3), ("final_heldout", 3), ("best_size", 0)):
+            med, q1, q3 = s[f"{key}_median"], s[f"{key}_q1"], s[f"{key}_q3"]
+            cells.append(f"{_fmt(med, digits)} [{_fmt(q1, digits)}, {_fmt(q3, digits)}]")
+        cells.append(str(s["generations"]))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+@dataclass(frozen=True)
+class StudyResult:
+    """Paths a study wrote, and its per-run and per-config rows."""
+
+    out_dir: Path
+    runs: list[RunRow]
+    summary: list[dict[str, Any]]
+    files: list[Path]
+
+
+def report(
+    specs: Sequence[RunSpec], out_dir: str | Path, threshold: float | None = None
+) -> StudyResult:
+    """Write the plots and tables of finished runs into ``out_dir``."""
+    from evobt.evo.plot import plot_runs
+
+    out = Path(out_dir)
+    rows = [run_row(s, threshold) for s in specs]
+    summary = summarise(rows, threshold)
+    dirs = [s.run_dir for s in specs]
+    labels = [s.label for s in specs]
+    files = [
+        plot_runs(dirs, out / "fitness_generation.png", labels=labels, threshold=threshold),
+        plot_runs(
+            dirs,
+            out / "fitness_evaluations.png",
+            labels=labels,
+            x="evaluations",
+            threshold=threshold,
+        ),
+    ]
+    for name, text in (
+        ("runs.csv", to_csv([asdict(r) for r in rows])),
+        ("summary.csv", to_csv(summary)),
+        ("summary.md", to_markdown(summary, threshold)),
+    ):
+        (out / name).write_text(text, encoding="utf-8")
+        files.append(out / name)
+    return StudyResult(out, rows, summary, files)
+
+
+def run_study(
+    configs: Sequence[str | Path],
+    seeds: int,
+    out_dir: str | Path,
+    *,
+    threshold: float | None = None,
+    workers: int = 0,
+    overrides: Sequence[str] = (),
+    echo: Callable[[str], None] | None = None,
+) -> StudyResult:
+    """Run every config for ``seeds`` seeds into ``out_dir`` and write the comparison."""
+    specs = plan_study(configs, seeds, out_dir, overrides)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "study.json").write_text(
+        json.dumps(
+            {
+                "configs": [str(c) for c in configs],
+                "seeds": seeds,
+                "threshold": threshold,
+                "overrides": list(overrides),
+                "runs": [s.run_dir for s in specs],
+            },
+            indent=2,
+        )
+        + "\n",
+        encoding="utf-8",
+    )
+    run_all(specs, workers, echo)
+    return report(specs, out, threshold)
