@@ -3,7 +3,9 @@
 ``evobt.bt`` knows nothing of evolution or environments.
 """
 
+from evobt.bt.canonical import canonical_text, stable_hash
 from evobt.bt.errors import TreeError, UnknownLeafError
+from evobt.bt.formats import dump, load
 from evobt.bt.nodes import (
     Fallback,
     FallbackMem,
@@ -24,12 +26,23 @@ from evobt.bt.nodes import (
     size,
     subtrees,
 )
+from evobt.bt.planning import ActionTemplate, backward_chain, plan
 from evobt.bt.runner import ConditionRunningError, LeafResultError, Runner
+from evobt.bt.simplify import can_return, simplify
 from evobt.bt.status import FAILURE, RUNNING, SUCCESS, Status
 from evobt.bt.text import parse, to_text
 from evobt.bt.vocabulary import Vocabulary
 
 __all__ = [
+    "ActionTemplate",
+    "backward_chain",
+    "can_return",
+    "canonical_text",
+    "dump",
+    "load",
+    "plan",
+    "simplify",
+    "stable_hash",
     "FAILURE",
     "RUNNING",
     "SUCCESS",

@@ -52,15 +52,8 @@ def _env(name: str, options: dict[str, Any]):
 
 def load_tree(arg: str, vocabulary: Vocabulary | None = None) -> Node:
     """A tree from a file (text, JSON or XML by suffix or content) or from literal text."""
-    try:
-        from evobt.bt.formats import load
-    except ImportError:  # pragma: no cover - formats ship with evobt.bt
-        from evobt.bt.text import parse
+    from evobt.bt.formats import load
 
-        p = Path(arg)
-        if p.is_file():
-            return parse(p.read_text(encoding="utf-8"), vocabulary, source=str(p))
-        return parse(arg, vocabulary)
     return load(arg, vocabulary)
 
 
@@ -168,13 +161,8 @@ def cmd_show(args: argparse.Namespace) -> int:
         draw_tree(tree, out, vocabulary=vocab)
         print(out)
         return 0
-    try:
-        from evobt.bt.formats import dump
-    except ImportError:  # pragma: no cover
-        from evobt.bt.text import to_text
+    from evobt.bt.formats import dump
 
-        print(to_text(tree, indent=2))
-        return 0
     text = dump(tree, args.format, vocab)
     if args.output:
         Path(args.output).write_text(text if text.endswith("\n") else text + "\n")
@@ -270,15 +258,15 @@ def cmd_plan(args: argparse.Namespace) -> int:
                 for g in unknown
             )
         )
-    result = planning.backward_chain(goals, env.action_models(), max_depth=args.max_depth)
-    tree = getattr(result, "tree", result)
-    try:
-        from evobt.bt.formats import dump
-    except ImportError:  # pragma: no cover
-        from evobt.bt.text import to_text
+    from evobt.bt.formats import dump
 
-        print(to_text(tree, indent=2))
-        return 0
+    try:
+        tree = planning.plan(goals, env.action_models(), max_depth=args.max_depth,
+                             form=args.form, conditions=vocab)
+    except planning.ConflictError as e:
+        print(f"evobt: {e}\n  the tree without the conflicting alternatives:", file=sys.stderr)
+        print(dump(e.tree, args.format, vocab).rstrip("\n"))
+        return EXIT_FAILED
     print(dump(tree, args.format, vocab).rstrip("\n"))
     return 0
 
@@ -354,14 +342,17 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("env_name", metavar="ENV")
     pl.add_argument("--goal", action="append", help="goal condition (repeatable)")
     pl.add_argument("--max-depth", type=int, default=6)
+    pl.add_argument("--form", default="explicit", choices=["explicit", "implicit"],
+                    help="full backward-chained tree, or the two-level implicit-sequence form")
     pl.add_argument("--format", default="ascii", choices=["text", "ascii", "json", "xml", "dot"])
     pl.add_argument("--scenario")
     pl.add_argument("--env-opt", action="append", default=[], metavar="KEY=VALUE")
     pl.set_defaults(func=cmd_plan)
 
-    from evobt.evo import cli_visual
+    from evobt.evo import cli_bench, cli_visual
 
     cli_visual.add_commands(sub)
+    cli_bench.add_commands(sub)
     return p
 
 

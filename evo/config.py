@@ -52,6 +52,7 @@ MUTATION_OPERATORS = (
     "uniform",
     "node_replacement",
     "shrink",
+    "wrap",
     "insert_child",
     "delete_child",
     "sibling_swap",

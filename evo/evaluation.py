@@ -6,7 +6,7 @@ never raises: an exception comes back as ``EvalResult.error`` with the traceback
 engine stops the run naming the tree.
 
 Cache policy: the key is the tree's canonical text (after behaviour-preserving
-simplification, when :mod:`evobt.bt.simplify` is available) plus the episode seeds. Episodes are
+simplification, :func:`evobt.bt.simplify`) plus the episode seeds. Episodes are
 deterministic functions of (tree, seed), so a hit is exact: it costs nothing and is counted.
 With ``seed_policy = "fixed"`` every generation uses the same training seeds and hits carry over
 between generations; with ``"rotate"`` each generation draws new training seeds, so a hit only
@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from evobt.bt.nodes import Node
+from evobt.bt.simplify import simplify
 from evobt.bt.text import parse, to_text
 
 
@@ -102,10 +103,6 @@ def evaluate_task(task: EvalTask) -> EvalResult:
 
 def cache_key_text(tree: Node) -> str:
     """The canonical text the cache keys on (simplified when the simplifier is available)."""
-    try:
-        from evobt.bt.simplify import simplify
-    except ImportError:  # pragma: no cover - the simplifier ships with evobt.bt
-        return to_text(tree)
     return to_text(simplify(tree))
 
 

@@ -3,7 +3,9 @@
 Taken from DEAP (``deap.gp``): ``cxOnePoint`` (subtree crossover), ``mutUniform`` (replace a
 subtree by a random one), ``mutNodeReplacement`` (swap a node for one of the same arity, e.g.
 Seq3 <-> Fb3, or a leaf for another leaf), ``mutShrink`` (replace a node by one of its
-children) and ``genHalfAndHalf`` (ramped half-and-half initialisation).
+children), ``mutInsert`` (``wrap``: a new composite above a node, keeping the node as one of its
+children and filling the others with random leaves) and ``genHalfAndHalf`` (ramped
+half-and-half initialisation).
 
 Written here because DEAP lacks them and BTs need them: ``sibling_swap`` (order is what a BT
 means: swapping two children changes priorities without changing content), ``insert_child`` and
@@ -93,6 +95,7 @@ class Variation:
             "uniform": self._mut_uniform,
             "node_replacement": partial(_deap_mut, gp.mutNodeReplacement, pset=pset),
             "shrink": partial(_deap_mut, gp.mutShrink),
+            "wrap": partial(_deap_mut, gp.mutInsert, pset=pset),
             "insert_child": self._tree_op(self._insert_child),
             "delete_child": self._tree_op(partial(_delete_child, rng=rng)),
             "sibling_swap": self._tree_op(partial(_sibling_swap, rng=rng)),

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from evobt.bt.formats import dump
 from evobt.bt.text import to_text
 from evobt.evo.checkpoint import write_atomic
 from evobt.evo.config import ConfigError, resolve, to_toml
@@ -81,10 +82,6 @@ def _fmt(v: Any) -> Any:
 
 def _tree_formats(tree: Node, evo: Evolution) -> dict[str, str]:
     out = {"best.bt": to_text(tree, indent=2) + "\n"}
-    try:
-        from evobt.bt.formats import dump
-    except ImportError:  # pragma: no cover - formats ship with evobt.bt
-        return out
     out["best.json"] = dump(tree, "json", evo.vocabulary)
     out["best.xml"] = dump(tree, "xml", evo.vocabulary)
     return out

@@ -11,8 +11,6 @@ def planned_tree(env: BTEnv, max_depth: int) -> Node:
     :mod:`evobt.bt.planning`)."""
     from evobt.bt import planning
 
-    result = planning.backward_chain(env.goals(), env.action_models(), max_depth=max_depth)
-    tree = getattr(result, "tree", result)
-    if not isinstance(tree, Node):
-        raise TypeError(f"backward_chain returned {type(result).__name__}, not a tree")
-    return tree
+    return planning.backward_chain(
+        env.goals(), env.action_models(), max_depth=max_depth, conditions=env.vocabulary()
+    )
