@@ -61,6 +61,7 @@ def load_run(run_dir: str | Path, label: str | None = None) -> RunLog:
     if not (path / runfolder.LOG).is_file():
         raise FileNotFoundError(
             f"{path}: no {runfolder.LOG}; is this an evobt run folder (made by 'evobt run')?"
+            + inner_runs_hint(path)
         )
     try:
         rows = runfolder.read_log(path)
@@ -78,6 +79,18 @@ def load_run(run_dir: str | Path, label: str | None = None) -> RunLog:
     if label is None:
         label = _config_name(path)
     return RunLog(path=path, label=label, columns=columns)
+
+
+def inner_runs_hint(path: Path) -> str:
+    """A hint naming the run folders inside ``path`` (a study folder), or ''."""
+    from evobt.evo import runfolder
+
+    inner = sorted(str(p.parent) for p in path.glob(f"*/{runfolder.LOG}"))
+    inner += sorted(str(p.parent) for p in path.glob(f"*/*/{runfolder.LOG}"))
+    if not inner:
+        return ""
+    more = f" and {len(inner) - 3} more" if len(inner) > 3 else ""
+    return f" It holds run folders: pass those, e.g. {', '.join(inner[:3])}{more}"
 
 
 def _config_name(path: Path) -> str:

@@ -69,7 +69,7 @@ class FrameComposer:
         tree: Node,
         env: BTEnv,
         world_size: tuple[int, int] = (480, 270),
-        tree_max_size: tuple[int, int] = (760, 540),
+        tree_max_size: tuple[int, int] = (900, 560),
     ) -> None:
         self.world_size = world_size
         ww, wh = world_size
@@ -243,6 +243,12 @@ def load_target(
             raise UserError(
                 f"{p} is a run folder: its config.toml sets the environment; drop --env "
                 "(use --env-opt KEY=VALUE to change an option)"
+            )
+        from evobt.evo.plot import inner_runs_hint
+
+        if not (p / runfolder.CONFIG).is_file():
+            raise FileNotFoundError(
+                f"{p}: no {runfolder.CONFIG}; is this an evobt run folder?" + inner_runs_hint(p)
             )
         cfg = runfolder.read_config(p)
         best = p / "best.bt"

@@ -1,0 +1,119 @@
+import numpy as np
+import pytest
+from evobt.bt import parse
+from evobt.bt.draw import STATUS_FILL
+from evobt.bt.status import Status
+from evobt.envs import make
+from evobt.evo.cli import main
+from evobt.evo.replay import frame_count, frame_ticks, replay
+from PIL import Image
+
+from .helpers import run_toy
+
+FETCH_TREE = (
+    "(? object_at_goal (-> (? object_in_gripper (-> (? robot_near_object move_to_object) "
+    "grasp_object)) (? near_goal move_to_goal) place_object_at_goal))"
+)
+
+
+def gif_frames(path):
+    with Image.open(path) as im:
+        return im.n_frames
+
+
+@pytest.mark.parametrize(
+    ("ticks", "every", "expected"),
+    [
+        (10, 3, [1, 4, 7, 10]),
+        (11, 3, [1, 4, 7, 10, 11]),
+        (1, 5, [1]),
+        (4, 1, [1, 2, 3, 4]),
+        (0, 2, []),
+    ],
+)
+def test_frame_ticks_are_every_kth_tick_plus_the_last(ticks, every, expected):
+    assert frame_ticks(ticks, every) == expected
+    assert frame_count(ticks, every) == len(expected)
+
+
+def test_frame_ticks_reject_a_zero_step():
+    with pytest.raises(ValueError, match="every"):
+        frame_ticks(5, 0)
+
+
+def test_gif_has_the_predicted_number_of_frames_for_a_run_folder(tmp_path, capsys):
+    run = run_toy(tmp_path, generations=1, population__size=8)
+    out = tmp_path / "r.gif"
+    assert main(["replay", str(run), "-o", str(out), "--every", "7", "--level", "1"]) == 0
+    err = capsys.readouterr().err
+    ticks = int(err.split(" ticks")[0].rsplit(" ", 1)[1])
+    assert gif_frames(out) == frame_count(ticks, 7)
+    # the default file name is in the run folder
+    assert main(["replay", str(run), "--every", "50"]) == 0
+    assert gif_frames(run / "replay.gif") == frame_count(ticks, 50)
+
+
+def test_fetch_replay_colours_the_tree_and_is_deterministic(tmp_path):
+    env = make("fetch")
+    tree = parse(FETCH_TREE, env.vocabulary())
+    seed = env.seeds("test", 1)[0]
+    frames = []
+    a = replay(tree, env, seed, tmp_path / "a.gif", every=25, on_frame=frames.append)
+    assert a.ticks > 25
+    assert a.frames == frame_count(a.ticks, 25) == gif_frames(tmp_path / "a.gif")
+    assert len(frames) == a.frames
+    pixels = {tuple(p) for p in np.asarray(frames[0]).reshape(-1, 3)[::7]}
+    assert STATUS_FILL[Status.RUNNING] in pixels or STATUS_FILL[Status.SUCCESS] in pixels
+    assert STATUS_FILL[Status.FAILURE] in pixels  # object_at_goal fails on the first tick
+    b = replay(tree, make("fetch"), seed, tmp_path / "b.gif", every=25)
+    assert (b.ticks, b.fitness) == (a.ticks, a.fitness)
+    assert (tmp_path / "a.gif").read_bytes() == (tmp_path / "b.gif").read_bytes()
+
+
+def test_platformer_replay_of_a_tree_file(tmp_path):
+    tree = tmp_path / "t.bt"
+    tree.write_text("(? (-> on_ground obstacle_in_cell_8 jump_right) move_right)\n")
+    out = tmp_path / "p.gif"
+    args = ["replay", str(tree), "--env", "platformer", "--env-opt", "level_length=30"]
+    assert main([*args, "--seed", "3", "--every", "40", "-o", str(out)]) == 0
+    with Image.open(out) as im:
+        assert im.n_frames >= 2
+        assert im.size[0] > 480
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["(-> a b)"], "give the environment of the tree with --env"),
+        (["(-> nope)", "--env", "fetch"], "nope"),
+        (["(-> a b)", "--env", "fetchh"], "did you mean 'fetch'"),
+    ],
+)
+def test_bad_replay_targets_give_clear_errors(args, message, capsys):
+    assert main(["replay", *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_bad_run_folders_for_replay(tmp_path, capsys):
+    run = run_toy(tmp_path, generations=1, population__size=8)
+    assert main(["replay", str(run), "--env", "fetch"]) == 2
+    assert "its config.toml sets the environment" in capsys.readouterr().err
+    (run / "best.bt").unlink()
+    assert main(["replay", str(run)]) == 2
+    assert "no best.bt" in capsys.readouterr().err
+    assert main(["replay", str(tmp_path)]) == 2
+    assert "It holds run folders" in capsys.readouterr().err
+
+
+def test_show_without_a_display_is_a_clear_error(tmp_path, monkeypatch, capsys):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["replay", "(-> move_to_goal)", "--env", "fetch", "--show"]) == 2
+    assert "--show needs a display" in capsys.readouterr().err
+
+
+def test_replay_refuses_a_non_gif_output(tmp_path, capsys):
+    out = tmp_path / "r.mp4"
+    assert main(["replay", "(-> move_to_goal)", "--env", "fetch", "-o", str(out)]) == 2
+    assert "use a .gif file name" in capsys.readouterr().err
