@@ -1,0 +1,126 @@
+import csv
+import math
+from pathlib import Path
+
+import pytest
+from evobt.evo.cli import main
+from evobt.evo.study import RunRow, plan_study, run_study, summarise, to_markdown
+
+from .helpers import log_without_time
+
+CONFIG = """
+name = "{name}"
+seed = {seed}
+generations = {generations}
+[env]
+name = "toy_env:ToyEnv"
+[population]
+size = {size}
+[evaluation]
+backend = "process"
+train_episodes = 1
+test_episodes = 2
+"""
+
+
+def write_config(folder, name, seed=5, generations=1, size=8):
+    path = folder / f"{name}.toml"
+    path.write_text(CONFIG.format(name=name, seed=seed, generations=generations, size=size))
+    return path
+
+
+def row(label, to_threshold, best=1.0):
+    return RunRow(label, 0, "x", 1, 10.0, to_threshold, best, best, 3.0, 0.1)
+
+
+def test_plan_gives_seed_plus_i_and_serial_evaluation(tmp_path):
+    cfg = write_config(tmp_path, "a", seed=7)
+    specs = plan_study([cfg], 3, tmp_path / "study")
+    assert [s.seed for s in specs] == [7, 8, 9]
+    assert [s.run_dir for s in specs] == [
+        str(tmp_path / "study" / "a" / f"seed-{i}") for i in (7, 8, 9)
+    ]
+    assert all('evaluation.backend="serial"' in s.overrides for s in specs)
+
+
+def test_median_evaluations_to_threshold_counts_unreached_runs_as_late():
+    rows = [row("a", 10.0), row("a", 30.0), row("a", math.nan), row("b", 5.0), row("b", math.nan)]
+    rows += [row("b", math.nan)]
+    s = {r["config"]: r for r in summarise(rows, 1.0)}
+    assert s["a"]["median_evaluations_to_threshold"] == 30.0
+    assert s["a"]["reached"] == 2
+    assert math.isnan(s["b"]["median_evaluations_to_threshold"])  # 2 of 3 never reached it
+    md = to_markdown(summarise(rows, 1.0), 1.0)
+    assert "| `a` | 3 | 30 (2/3)" in md
+    assert "| `b` | 3 | not reached (1/3)" in md
+
+
+def test_study_writes_runs_plots_and_tables_and_continues(tmp_path, capsys):
+    a = write_config(tmp_path, "small", size=8)
+    b = write_config(tmp_path, "bigger", size=12)
+    out = tmp_path / "study"
+    args = ["study", str(a), str(b), "--seeds", "2", "--out", str(out), "--workers", "1"]
+    assert main([*args, "--threshold", "5"]) == 0
+    printed = capsys.readouterr().out
+    assert "`small`" in printed and "`bigger`" in printed
+    for name in (
+        "fitness_generation.png",
+        "fitness_evaluations.png",
+        "runs.csv",
+        "summary.csv",
+        "summary.md",
+        "study.json",
+    ):
+        assert (out / name).is_file(), name
+    with open(out / "runs.csv", newline="") as f:
+        runs = list(csv.DictReader(f))
+    assert [(r["label"], r["seed"]) for r in runs] == [
+        ("small", "5"),
+        ("small", "6"),
+        ("bigger", "5"),
+        ("bigger", "6"),
+    ]
+    with open(out / "summary.csv", newline="") as f:
+        summary = list(csv.DictReader(f))
+    assert [s["config"] for s in summary] == ["small", "bigger"]
+    assert all(s["runs"] == "2" and s["generations"] == "1" for s in summary)
+    first = log_without_time(out / "small" / "seed-5")
+    # running the study again with more generations continues the runs from their checkpoints
+    assert main([*args, "--generations", "2", "-q"]) == 0
+    again = log_without_time(out / "small" / "seed-5")
+    assert again[: len(first)] == first and len(again) == len(first) + 1
+
+
+def test_parallel_study_gives_the_same_runs_as_a_serial_one(tmp_path):
+    cfg = write_config(tmp_path, "toy", size=8)
+    serial = run_study([cfg], 2, tmp_path / "serial", workers=1)
+    parallel = run_study([cfg], 2, tmp_path / "parallel", workers=2)
+    for s, p in zip(serial.runs, parallel.runs, strict=True):
+        assert Path(p.run_dir).parent.parent.name == "parallel"
+        assert log_without_time(Path(s.run_dir)) == log_without_time(Path(p.run_dir))
+        best = [(Path(r.run_dir) / "best.bt").read_text() for r in (s, p)]
+        assert best[0] == best[1]
+
+
+@pytest.mark.parametrize(
+    ("setup", "message"),
+    [
+        ("missing", "no such config file"),
+        ("duplicate", "are both named 'dup'"),
+    ],
+)
+def test_bad_study_inputs_give_clear_errors(tmp_path, capsys, setup, message):
+    if setup == "missing":
+        configs = [str(tmp_path / "nope.toml")]
+    else:
+        (tmp_path / "x").mkdir()
+        configs = [str(write_config(tmp_path, "dup")), str(write_config(tmp_path / "x", "dup"))]
+    assert main(["study", *configs, "--seeds", "1", "--out", str(tmp_path / "s")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_zero_seeds_is_refused(tmp_path):
+    with pytest.raises(SystemExit) as e:
+        main(["study", "a.toml", "--seeds", "0"])
+    assert e.value.code == 2
