@@ -25,9 +25,22 @@ def cmd_plot(args: argparse.Namespace) -> int:
         align=args.align,
         title=args.title,
         threshold=args.threshold,
+        references=[_reference(r) for r in args.reference],
     )
     print(path)
     return 0
+
+
+def _reference(text: str) -> tuple[str, float]:
+    label, sep, value = text.rpartition("=")
+    try:
+        if not sep or not label.strip():
+            raise ValueError
+        return label.strip(), float(value)
+    except ValueError:
+        raise UserError(
+            f"--reference {text!r}: expected LABEL=FITNESS, e.g. 'example tree=2710.3'"
+        ) from None
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
@@ -129,6 +142,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "(common) or every x some run reached (all)",
     )
     p.add_argument("--threshold", type=float, help="draw a reference fitness line")
+    p.add_argument(
+        "--reference",
+        action="append",
+        default=[],
+        metavar="LABEL=FITNESS",
+        help="a labelled horizontal fitness line (repeatable), e.g. a hand-written tree's "
+        "held-out fitness from 'evobt eval'",
+    )
     p.add_argument("--title")
     p.set_defaults(func=cmd_plot)
 

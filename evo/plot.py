@@ -181,11 +181,14 @@ def plot_runs(
     align: str = "common",
     title: str | None = None,
     threshold: float | None = None,
+    references: Sequence[tuple[str, float]] = (),
 ) -> Path:
     """Draw the runs' curves (see the module docstring) and write them as a PNG.
 
     ``labels`` (one per run, in order) replaces the config names as the grouping key;
-    ``threshold`` draws a horizontal reference line on the fitness panel. Returns the path."""
+    ``threshold`` draws a horizontal line on the fitness panel, and so does each
+    ``(label, fitness)`` of ``references`` (e.g. a hand-written tree's held-out fitness, from
+    ``evobt eval``), labelled in the legend. Returns the path."""
     if not run_dirs:
         raise ValueError("no run folder given")
     if labels is not None and len(labels) != len(run_dirs):
@@ -228,6 +231,9 @@ def plot_runs(
                 )
     if threshold is not None:
         ax_fit.axhline(threshold, color="0.4", lw=1, ls="-.")
+    ref_colours = ["0.15", "tab:purple", "tab:brown", "tab:pink", "tab:olive"]
+    for k, (_text, value) in enumerate(references):
+        ax_fit.axhline(value, color=ref_colours[k % len(ref_colours)], lw=1.4, ls=(0, (6, 2, 1, 2)))
     group_handles = [
         Line2D([], [], color=c, lw=6, alpha=0.6, label=_group_text(lbl, len(m)))
         for c, (lbl, m) in zip(colours, groups.items(), strict=True)
@@ -239,6 +245,17 @@ def plot_runs(
     ]
     if threshold is not None:
         style_handles.append(Line2D([], [], color="0.4", ls="-.", label=f"threshold {threshold:g}"))
+    for k, (text, value) in enumerate(references):
+        style_handles.append(
+            Line2D(
+                [],
+                [],
+                color=ref_colours[k % len(ref_colours)],
+                lw=1.4,
+                ls=(0, (6, 2, 1, 2)),
+                label=f"{text} ({value:.4g})",
+            )
+        )
     leg = ax_fit.legend(handles=group_handles, loc="best", title="config", fontsize=9)
     ax_fit.add_artist(leg)
     ax_fit.legend(handles=style_handles, loc="best", fontsize=9)

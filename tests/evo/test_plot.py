@@ -88,6 +88,10 @@ def test_plot_cli_with_labels_and_evaluations(toy_runs, tmp_path, capsys):
     assert out.is_file()
     assert main([*args, "--label", "x"]) == 2
     assert "1 label(s) for 3 run folder(s)" in capsys.readouterr().err
+    ref = ["--reference", "example tree=12.5", "--reference", "other=3"]
+    assert main([*args, *ref]) == 0
+    assert main([*args, "--reference", "12.5"]) == 2
+    assert "expected LABEL=FITNESS" in capsys.readouterr().err
 
 
 def test_bad_run_folders_give_one_clear_error(tmp_path, capsys):
