@@ -16,6 +16,7 @@ trees of 50+ nodes stay readable. Everything is drawn with Pillow, headless.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -69,9 +70,12 @@ TICKED_EDGE: RGB = (40, 40, 40)
 # Geometry at scale 1, in pixels.
 _FONT_PX = 13
 _NODE_H = 30
-_LEVEL_H = 72
+_LINE_H = 18
+_LEVEL_GAP = 42
 _GAP = 14
 _MARGIN = 16
+#: leaf names longer than this are broken into lines (see :func:`wrap_name`)
+DEFAULT_WRAP = 18
 
 
 @lru_cache(maxsize=32)
@@ -99,11 +103,37 @@ def shape_of(node: Node, vocabulary: Vocabulary | None) -> str:
     return DECORATOR
 
 
-def label_of(node: Node) -> str:
-    """The text inside a node's shape."""
+def label_of(node: Node, wrap: int | None = None) -> str:
+    """The text inside a node's shape; leaf names longer than ``wrap`` characters are broken
+    into lines after an underscore (never inside a word)."""
     if isinstance(node, Leaf):
-        return node.name
+        return wrap_name(node.name, wrap)
     return node_label(node, None, unicode=True)
+
+
+def wrap_name(name: str, wrap: int | None) -> str:
+    """``name`` broken after underscores into as few lines as lines of at most ``wrap``
+    characters need, the longest line as short as it can be (a part without underscores
+    stays whole)."""
+    if wrap is None or len(name) <= wrap:
+        return name
+    parts = [p + "_" for p in name.split("_")]
+    parts[-1] = parts[-1][:-1]
+
+    def pack(limit: int) -> list[str]:
+        lines = [""]
+        for part in parts:
+            if lines[-1] and len(lines[-1]) + len(part) > limit:
+                lines.append(part)
+            else:
+                lines[-1] += part
+        return lines
+
+    k = len(pack(wrap))
+    limit = max(max(len(p) for p in parts), math.ceil(len(name) / k))
+    while len(pack(limit)) > k:
+        limit += 1
+    return "\n".join(pack(limit))
 
 
 @dataclass(frozen=True)
@@ -121,19 +151,27 @@ class NodeBox:
     h: float
 
 
-def _node_width(shape: str, label: str) -> float:
-    text = font(_FONT_PX).getlength(label)
+def _node_size(shape: str, label: str) -> tuple[float, float]:
+    lines = label.split("\n")
+    text = max(font(_FONT_PX).getlength(line) for line in lines)
     pad = {CONTROL: 14, DECORATOR: 26, CONDITION: 30, ACTION: 16, UNKNOWN: 18}[shape]
-    return max(float(_NODE_H), text + pad)
+    extra = 0.0
+    if shape == CONDITION and len(lines) > 1:
+        pad += 14  # an oval needs more room around a block of text
+        extra = 6.0
+    return max(float(_NODE_H), text + pad), _NODE_H + _LINE_H * (len(lines) - 1) + extra
 
 
-def layout(tree: Node, vocabulary: Vocabulary | None = None) -> list[NodeBox]:
+def layout(
+    tree: Node, vocabulary: Vocabulary | None = None, wrap: int | None = None
+) -> list[NodeBox]:
     """A tidy layout of ``tree``: one :class:`NodeBox` per node, in preorder, with the top-left
-    of the drawing at (0, 0) (margins included)."""
+    of the drawing at (0, 0) (margins included). ``wrap``: see :func:`wrap_name`."""
     # identical subtrees may be one shared object: number positions by walking the tree
     shapes: list[str] = []
     labels: list[str] = []
     widths: list[float] = []
+    heights: list[float] = []
     parents: list[int] = []
     depths: list[int] = []
     children: list[list[int]] = []
@@ -141,10 +179,12 @@ def layout(tree: Node, vocabulary: Vocabulary | None = None) -> list[NodeBox]:
     def number(node: Node, parent: int, d: int) -> int:
         i = len(shapes)
         shape = shape_of(node, vocabulary)
-        label = label_of(node)
+        label = label_of(node, wrap)
         shapes.append(shape)
         labels.append(label)
-        widths.append(_node_width(shape, label))
+        w, h = _node_size(shape, label)
+        widths.append(w)
+        heights.append(h)
         parents.append(parent)
         depths.append(d)
         children.append([])
@@ -189,6 +229,8 @@ def layout(tree: Node, vocabulary: Vocabulary | None = None) -> list[NodeBox]:
     for i in range(1, len(shapes)):  # parents come before children in preorder
         absx[i] = absx[parents[i]] + rel[i]
     x0 = min(absx[i] - widths[i] / 2 for i in range(len(shapes)))
+    row_h = max(heights)
+    level_h = row_h + _LEVEL_GAP
     return [
         NodeBox(
             index=i,
@@ -196,26 +238,60 @@ def layout(tree: Node, vocabulary: Vocabulary | None = None) -> list[NodeBox]:
             shape=shapes[i],
             label=labels[i],
             cx=absx[i] - x0 + _MARGIN,
-            cy=_MARGIN + _NODE_H / 2 + depths[i] * _LEVEL_H,
+            cy=_MARGIN + row_h / 2 + depths[i] * level_h,
             w=widths[i],
-            h=float(_NODE_H),
+            h=heights[i],
         )
         for i in range(len(shapes))
     ]
 
 
+def natural_size(
+    tree: Node, vocabulary: Vocabulary | None = None, wrap: int | None = None
+) -> tuple[float, float]:
+    """Width and height of the drawing at scale 1, in pixels."""
+    boxes = layout(tree, vocabulary, wrap)
+    return (
+        max(b.cx + b.w / 2 for b in boxes) + _MARGIN,
+        max(b.cy + b.h / 2 for b in boxes) + _MARGIN,
+    )
+
+
+def fit_scale(
+    tree: Node,
+    vocabulary: Vocabulary | None,
+    max_width: float,
+    max_height: float,
+    max_scale: float = 1.0,
+    min_scale: float = 0.0,
+    wrap: int | None = None,
+) -> float:
+    """The scale at which the drawing fits ``max_width`` x ``max_height``, clipped to
+    ``min_scale`` .. ``max_scale``."""
+    w, h = natural_size(tree, vocabulary, wrap)
+    return max(min_scale, min(max_scale, max_width / w, max_height / h))
+
+
 class TreeDrawing:
-    """A tree's layout, paintable at any scale (1.0: 13 px text, 30 px high nodes)."""
+    """A tree's layout, paintable at any scale (1.0: 13 px text, 30 px high nodes).
+
+    ``wrap``: leaf names longer than this many characters are broken after underscores
+    (None: one line each)."""
 
     def __init__(
-        self, tree: Node, vocabulary: Vocabulary | None = None, scale: float = 1.0
+        self,
+        tree: Node,
+        vocabulary: Vocabulary | None = None,
+        scale: float = 1.0,
+        wrap: int | None = DEFAULT_WRAP,
     ) -> None:
-        if scale <= 0:
+        if not scale > 0:
             raise ValueError(f"scale must be > 0, got {scale!r}")
         self.tree = tree
         self.vocabulary = vocabulary
         self.scale = float(scale)
-        self.boxes = layout(tree, vocabulary)
+        self.wrap = wrap
+        self.boxes = layout(tree, vocabulary, wrap)
         w = max(b.cx + b.w / 2 for b in self.boxes) + _MARGIN
         h = max(b.cy + b.h / 2 for b in self.boxes) + _MARGIN
         self.natural_size = (w, h)
@@ -229,12 +305,17 @@ class TreeDrawing:
         max_width: int,
         max_height: int,
         max_scale: float = 1.0,
+        min_scale: float = 0.0,
+        wrap: int | None = DEFAULT_WRAP,
     ) -> TreeDrawing:
-        """The drawing scaled down (never up beyond ``max_scale``) to fit the box."""
-        d = cls(tree, vocabulary, 1.0)
-        w, h = d.natural_size
-        scale = min(max_scale, max_width / w, max_height / h)
-        return cls(tree, vocabulary, scale) if scale != 1.0 else d
+        """The drawing scaled to fit the box, within ``min_scale`` .. ``max_scale`` (at
+        ``min_scale`` it may be larger than the box)."""
+        return cls(
+            tree,
+            vocabulary,
+            fit_scale(tree, vocabulary, max_width, max_height, max_scale, min_scale, wrap),
+            wrap,
+        )
 
     def _box(self, b: NodeBox) -> tuple[int, int, int, int]:
         s = self.scale
@@ -288,7 +369,18 @@ class TreeDrawing:
         if b.shape == CONTROL and len(b.label) > 2:
             size = max(6, round(_FONT_PX * self.scale))
         s = self.scale
-        draw.text((b.cx * s, b.cy * s), b.label, fill=INK, font=font(size), anchor="mm")
+        if "\n" in b.label:
+            draw.multiline_text(
+                (b.cx * s, b.cy * s),
+                b.label,
+                fill=INK,
+                font=font(size),
+                anchor="mm",
+                align="center",
+                spacing=max(1, round(2 * s)),
+            )
+        else:
+            draw.text((b.cx * s, b.cy * s), b.label, fill=INK, font=font(size), anchor="mm")
 
     def image(
         self,
@@ -364,15 +456,17 @@ def draw_tree(
     vocabulary: Vocabulary | None = None,
     *,
     scale: float = 1.5,
+    wrap: int | None = DEFAULT_WRAP,
 ) -> Path:
     """Write ``tree`` as a PNG picture to ``out_path`` (see the module docstring for the look).
 
-    ``scale`` 1.0 draws 13 px text; the picture's size follows the tree. Returns the path.
+    ``scale`` 1.0 draws 13 px text; the picture's size follows the tree. Leaf names longer
+    than ``wrap`` characters take two or more lines (None: never). Returns the path.
     """
     path = Path(out_path)
     if path.suffix.lower() != ".png":
         raise ValueError(f"{path}: a tree picture is written as PNG; use a .png file name")
-    img = TreeDrawing(tree, vocabulary, scale).image()
+    img = TreeDrawing(tree, vocabulary, scale, wrap).image()
     path.parent.mkdir(parents=True, exist_ok=True)
     img.save(path, format="PNG", optimize=True)
     return path

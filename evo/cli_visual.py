@@ -66,6 +66,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         every=args.every,
         fps=args.fps,
         world_size=(args.width, args.height),
+        tree_scale=args.tree_scale,
         title=target.label,
         on_frame=view,
     )
@@ -172,6 +173,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--every", type=_positive, default=1, help="a frame every K ticks")
     r.add_argument("--width", type=_positive, default=480, help="world frame width (px)")
     r.add_argument("--height", type=_positive, default=270, help="world frame height (px)")
+    r.add_argument(
+        "--tree-scale",
+        type=float,
+        help="scale of the tree drawing (1: 13 px text); default: fit the frame, at least 0.6",
+    )
     r.set_defaults(func=cmd_replay)
 
     s = sub.add_parser(

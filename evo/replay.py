@@ -21,7 +21,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from evobt.bt.draw import NOT_TICKED, STATUS_FILL, StatusPainter, TreeDrawing, font
+from evobt.bt.draw import (
+    DEFAULT_WRAP,
+    NOT_TICKED,
+    STATUS_FILL,
+    StatusPainter,
+    TreeDrawing,
+    fit_scale,
+    font,
+)
 from evobt.bt.nodes import Node
 from evobt.bt.status import Status
 from evobt.envs.base import BTEnv
@@ -62,32 +70,49 @@ class ReplayResult:
 
 
 class FrameComposer:
-    """Lays a world frame and the recoloured tree side by side with a header and a legend."""
+    """Lays a world frame and the recoloured tree out with a header and a legend.
+
+    The tree goes beside the world, or below it when that draws a wide tree larger; it is
+    scaled to fit (at most 1.2, at least ``min_tree_scale`` so labels stay legible: a big
+    tree makes a big frame), unless ``tree_scale`` fixes the scale."""
 
     def __init__(
         self,
         tree: Node,
         env: BTEnv,
         world_size: tuple[int, int] = (480, 270),
-        tree_max_size: tuple[int, int] = (900, 560),
+        *,
+        tree_scale: float | None = None,
+        min_tree_scale: float = 0.6,
     ) -> None:
         self.world_size = world_size
         ww, wh = world_size
-        tw_max, th_max = tree_max_size
-        th_max = max(th_max, wh)
-        drawing = TreeDrawing.fitting(tree, env.vocabulary(), tw_max, th_max, max_scale=1.2)
+        vocab = env.vocabulary()
+        beside = fit_scale(tree, vocab, 900, max(560, wh), 1.2, 0.0, DEFAULT_WRAP)
+        below = fit_scale(tree, vocab, max(1400, ww), 560, 1.2, 0.0, DEFAULT_WRAP)
+        self.stacked = below > 1.25 * beside
+        fitted = max(min_tree_scale, below if self.stacked else beside)
+        scale = fitted if tree_scale is None else tree_scale
+        drawing = TreeDrawing(tree, vocab, scale, DEFAULT_WRAP)
         self.painter = StatusPainter(drawing, background=BACKGROUND)
         tw, th = drawing.size
-        body_h = max(wh, th)
-        self.size = (_PAD + ww + _PAD + max(tw, 200) + _PAD, _HEADER_H + body_h + _LEGEND_H)
-        self.world_at = (_PAD, _HEADER_H + (body_h - wh) // 2)
-        self.tree_at = (_PAD + ww + _PAD, _HEADER_H + (body_h - th) // 2)
+        if self.stacked:
+            width = _PAD + max(ww, tw) + _PAD
+            self.size = (width, _HEADER_H + wh + _PAD + th + _LEGEND_H)
+            self.world_at = ((width - ww) // 2, _HEADER_H)
+            self.tree_at = ((width - tw) // 2, _HEADER_H + wh + _PAD)
+            legend_x = _PAD
+        else:
+            body_h = max(wh, th)
+            self.size = (_PAD + ww + _PAD + max(tw, 360) + _PAD, _HEADER_H + body_h + _LEGEND_H)
+            self.world_at = (_PAD, _HEADER_H + (body_h - wh) // 2)
+            self.tree_at = (_PAD + ww + _PAD, _HEADER_H + (body_h - th) // 2)
+            legend_x = self.tree_at[0]
         self.background = Image.new("RGB", self.size, BACKGROUND)
-        self._draw_legend(ImageDraw.Draw(self.background))
+        self._draw_legend(ImageDraw.Draw(self.background), legend_x)
 
-    def _draw_legend(self, draw: ImageDraw.ImageDraw) -> None:
+    def _draw_legend(self, draw: ImageDraw.ImageDraw, x: int) -> None:
         f = font(12)
-        x = self.tree_at[0]
         y = self.size[1] - _LEGEND_H + 6
         items = [
             (STATUS_FILL[Status.SUCCESS], "success"),
@@ -131,6 +156,7 @@ def replay(
     every: int = 1,
     fps: float | None = None,
     world_size: tuple[int, int] = (480, 270),
+    tree_scale: float | None = None,
     title: str = "",
     on_frame: Callable[[Image.Image], None] | None = None,
 ) -> ReplayResult:
@@ -139,6 +165,7 @@ def replay(
     ``every``: a frame every K ticks (plus the last tick). ``fps``: frames per second of the
     GIF (default: the episode's real time, ``ticks per second / every``, within 1..50); the
     last frame is held for 2 s. ``on_frame`` receives each frame as it is made (live view).
+    ``tree_scale``: the tree's drawing scale (default: fit, see :class:`FrameComposer`).
     ``out_path`` None: no file. Deterministic: the same inputs give the same frames.
     """
     from evobt.envs.episode import run_episode
@@ -150,7 +177,9 @@ def replay(
     path = None if out_path is None else Path(out_path)
     if path is not None and path.suffix.lower() != ".gif":
         raise ValueError(f"{path}: a replay is written as a GIF; use a .gif file name")
-    composer = FrameComposer(tree, env, world_size)
+    if tree_scale is not None and not 0 < tree_scale <= 4:
+        raise ValueError(f"--tree-scale must be in (0, 4], got {tree_scale}")
+    composer = FrameComposer(tree, env, world_size, tree_scale=tree_scale)
     frames: list[Image.Image] = []
     state: dict[str, Any] = {"tick": 0, "last": [], "framed": 0}
     where = f"{title}  seed {seed}" if title else f"seed {seed}"

@@ -121,3 +121,28 @@ def test_show_png_with_an_env_vocabulary(tmp_path):
     tree = "(? object_at_goal (-> object_in_gripper move_to_goal))"
     assert main(["show", tree, "--format", "png", "-o", str(out), "--env", "fetch"]) == 0
     assert out.is_file()
+
+
+@pytest.mark.parametrize(
+    ("name", "wrapped"),
+    [
+        ("move_right", "move_right"),
+        ("obstacle_in_cell_18", "obstacle_\nin_cell_18"),
+        ("place_object_at_goal", "place_object_\nat_goal"),
+        ("free_path_to_object_exists", "free_path_to_\nobject_exists"),
+        ("averyveryverylongwordwithoutunderscores", "averyveryverylongwordwithoutunderscores"),
+    ],
+)
+def test_long_leaf_names_wrap_after_underscores(name, wrapped):
+    from evobt.bt.draw import wrap_name
+
+    assert wrap_name(name, 18) == wrapped
+    assert wrap_name(name, None) == name
+
+
+def test_wrapping_makes_a_wide_tree_narrower():
+    t = parse("(-> free_path_to_object_exists move_to_the_object_now grasp_the_object_now)")
+    one_line = TreeDrawing(t, wrap=None)
+    wrapped = TreeDrawing(t, wrap=18)
+    assert wrapped.size[0] < 0.75 * one_line.size[0]
+    assert wrapped.boxes[1].h > one_line.boxes[1].h
