@@ -19,6 +19,7 @@ from evobt.bt.nodes import Node
 from evobt.bt.vocabulary import Vocabulary
 
 EXIT_BAD_INPUT = 2
+TABLE_METRICS = 7
 EXIT_FAILED = 1
 
 
@@ -223,8 +224,9 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary, indent=2))
         return 0
-    cols = ["seed", "fitness"] + [k for k in keys if k != "fitness"]
-    print("  ".join(f"{c:>12}" for c in cols))
+    # the table shows the first metrics; --json has them all
+    cols = ["seed", "fitness"] + [k for k in keys if k != "fitness"][:TABLE_METRICS]
+    print("  ".join(f"{c[:12]:>12}" for c in cols))
     for e in episodes:
         print("  ".join(_cell(e[c]) for c in cols))
     print("  ".join(["        mean"] + [_cell(mean[c]) for c in cols[1:]]))
