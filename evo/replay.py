@@ -220,10 +220,11 @@ def replay(
         ms = max(20, round(1000 / fps))
         durations = [ms] * (len(frames) - 1) + [max(ms, 2000)]
         path.parent.mkdir(parents=True, exist_ok=True)
-        frames[0].save(
+        indexed = shared_palette(frames)
+        indexed[0].save(
             path,
             save_all=True,
-            append_images=frames[1:],
+            append_images=indexed[1:],
             duration=durations,
             loop=0,
             optimize=False,
@@ -236,6 +237,20 @@ def replay(
         metrics=dict(result.metrics),
         fitness=result.fitness,
     )
+
+
+def shared_palette(frames: list[Image.Image], samples: int = 5) -> list[Image.Image]:
+    """The frames mapped, without dithering, onto one 256-colour palette made from a few of
+    them: steady colours across frames, and an order of magnitude faster than letting the GIF
+    writer quantise every frame on its own."""
+    at = dict.fromkeys(round(k * (len(frames) - 1) / max(1, samples - 1)) for k in range(samples))
+    picks = [frames[i] for i in at]  # short episodes: fewer distinct samples
+    w, h = picks[0].size
+    montage = Image.new("RGB", (w, h * len(picks)))
+    for k, f in enumerate(picks):
+        montage.paste(f, (0, h * k))
+    palette = montage.quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    return [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
 
 
 # -- inputs ------------------------------------------------------------------------------------

@@ -117,3 +117,17 @@ def test_replay_refuses_a_non_gif_output(tmp_path, capsys):
     out = tmp_path / "r.mp4"
     assert main(["replay", "(-> move_to_goal)", "--env", "fetch", "-o", str(out)]) == 2
     assert "use a .gif file name" in capsys.readouterr().err
+
+
+def test_a_wide_tree_goes_below_the_world_and_stays_legible():
+    from evobt.evo.replay import FrameComposer
+
+    env = make("platformer")
+    leaves = " ".join(f"obstacle_in_cell_{i}" for i in range(24))
+    wide = parse(f"(? (-> {leaves}) move_right)", env.vocabulary())
+    c = FrameComposer(wide, env)
+    assert c.stacked and c.painter.drawing.scale >= 0.6
+    small = FrameComposer(parse("(? on_ground move_right)", env.vocabulary()), env)
+    assert not small.stacked
+    frame = small.compose(np.zeros((270, 480, 3), np.uint8), [], "header")
+    assert frame.size == small.size
