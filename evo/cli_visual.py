@@ -52,6 +52,8 @@ def cmd_replay(args: argparse.Namespace) -> int:
     target = load_target(args.target, args.env, _env_options(args))
     seed = episode_seed(target.env, args.seed, args.level, args.split)
     out = None if args.show and not args.output else (args.output or target.default_gif)
+    if out is not None and Path(out).suffix.lower() != ".gif":
+        raise UserError(f"{out}: a replay is written as a GIF; use a .gif file name")
     view = None
     if args.show:
         try:
