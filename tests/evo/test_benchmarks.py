@@ -1,0 +1,165 @@
+"""Smoke tests of the benchmark code behind ``evobt bench``: tiny sizes, no timed assertions."""
+
+from __future__ import annotations
+
+import json
+import random
+
+import pytest
+from evobt.bt import parse, size
+from evobt.envs.fetch.env import FetchEnv
+from evobt.envs.platformer.env import PlatformerEnv
+from evobt.evo import benchmarks as B
+from evobt.evo import runfolder
+from evobt.evo.backends import SerialBackend
+from evobt.evo.config import resolve
+from evobt.evo.engine import Evolution
+
+
+def tiny_fetch_config(**evaluation):
+    ev = {"train_episodes": 1, "test_episodes": 0, "backend": "serial", **evaluation}
+    return resolve(
+        {
+            "name": "tiny",
+            "seed": 5,
+            "generations": 1,
+            "env": {"name": "fetch", "scenario": "basic", "max_steps": 120},
+            "population": {"size": 6, "init": "random"},
+            "evaluation": ev,
+        }
+    )
+
+
+def test_random_tree_has_exactly_the_asked_size_and_is_seeded():
+    for n in (1, 2, 7, 40):
+        assert size(B.random_tree(random.Random(n), n)) == n
+    assert B.random_tree(random.Random(1), 20) == B.random_tree(random.Random(1), 20)
+    with pytest.raises(ValueError, match="n_nodes"):
+        B.random_tree(random.Random(0), 0)
+
+
+def test_runner_rows_compare_the_same_trees():
+    pytest.importorskip("py_trees")
+    rows = B.bench_runner(quick=True, sizes=(5, 9), n_trees=1)
+    assert [r["nodes"] for r in rows] == [5, 9]
+    for r in rows:
+        assert r["speedup"] == pytest.approx(r["py_trees_us"] / r["runner_us"])
+    assert "| 9 |" in B.format_runner_table(rows)
+
+
+class RecordingBackend(SerialBackend):
+    def __init__(self):
+        self.tasks = []
+
+    def map(self, tasks, progress=None):
+        self.tasks.extend(tasks)
+        return super().map(tasks, progress)
+
+
+def test_generation_tasks_are_the_engines_generation_zero(tmp_path):
+    cfg = tiny_fetch_config()
+    rec = RecordingBackend()
+    run_dir = runfolder.new_run_dir(cfg, tmp_path / "run")
+    Evolution(cfg, run_dir, backend=rec, progress=False).run(0)
+    tasks = B.generation_tasks(cfg)
+    assert tasks == rec.tasks
+    assert B.generation_tasks(cfg) == tasks  # same config, same tasks
+
+
+def test_bench_generation_reports_every_backend_and_identical_results():
+    tasks = B.generation_tasks(tiny_fetch_config())[:2]
+    out = B.bench_generation(tasks, workers=1, repeats=1, backends=("serial", "process"))
+    assert out["tasks"] == 2 and out["episodes"] == 2
+    for label in ("serial", "process-1"):
+        row = out[label]
+        assert row["same_results"] is True
+        assert row["evals_per_s"] > 0 and row["cpu_s"] >= 0
+        assert len(row["peak_mb"]) == 1 and row["peak_mb"][0] > 1
+        assert row["efficiency"] == pytest.approx(row["speedup"])
+    with pytest.raises(ValueError, match="unknown backend"):
+        B.bench_generation(tasks, backends=("gpu",))
+    with pytest.raises(ValueError, match="at least one task"):
+        B.bench_generation([], backends=("serial",))
+
+
+def test_bench_cache_reads_the_runs_log():
+    cfg = tiny_fetch_config()
+    c = B.bench_cache(cfg, generations=2, backend=SerialBackend())
+    assert c["generations"] == 2
+    # generation 0 scores every individual: run or found in the cache
+    assert c["first_generation_evaluations"] <= cfg["population"]["size"]
+    assert c["evaluations"] >= c["first_generation_evaluations"] >= 1
+    assert c["hit_rate"] == pytest.approx(c["cache_hits"] / (c["cache_hits"] + c["evaluations"]))
+
+
+@pytest.mark.parametrize("env_cls", [FetchEnv, PlatformerEnv])
+def test_episode_cost_parts_add_up_and_replay_the_same_episode(env_cls):
+    env = env_cls()
+    tree = parse(
+        B.fetch_tree_text("basic") if env_cls is FetchEnv else B.PLATFORMER_MID_TREE,
+        env.vocabulary(),
+    )
+    seed = env.seeds("train", 1)[0]
+    c = B.episode_cost(env, tree, seed)
+    assert c["steps"] > 0 and c["ticks"] > 0 and c["leaf_calls"] >= c["ticks"]
+    for k in ("reset", "tree", "leaves", "physics", "env_glue"):
+        assert c[k] >= 0
+    assert c["tree"] + c["leaves"] <= c["total"]
+    # the env still works normally after its leaves were swapped for recorders
+    assert env.leaves()["on_ground" if env_cls is PlatformerEnv else "near_goal"] is not None
+    br = B.cost_breakdown(env, [tree], [seed])
+    assert sum(br[f"{k}_share"] for k in ("reset", "tree", "leaves", "physics", "env_glue")) <= (
+        1.0 + 1e-9
+    )
+
+
+def test_scaling_and_profile_rows():
+    env = FetchEnv(max_steps=80)
+    rows = B.tree_size_scaling(env, sizes=(3, 9), n_trees=1)
+    assert [r["nodes"] for r in rows] == [3, 9]
+    lengths = B.episode_length_scaling((40, 80))
+    assert [r["steps"] for r in lengths] == [40, 80]
+    prof = B.profile_evaluations(B.generation_tasks(tiny_fetch_config())[:1], top=3)
+    assert sum(prof["shares"].values()) == pytest.approx(1.0)
+    assert prof["shares"]["physics"] > 0 and len(prof["top"]) == 3
+
+
+def test_format_report_and_targets_from_a_tiny_report():
+    pytest.importorskip("py_trees")
+    cfg = tiny_fetch_config()
+    tasks = B.generation_tasks(cfg)[:2]
+    env = FetchEnv(max_steps=80)
+    tree = parse(B.fetch_tree_text("basic"), env.vocabulary())
+    gen = B.bench_generation(tasks, workers=1, repeats=1, backends=("serial",))
+    gen.update(population=6, train_episodes=1)
+    report = {
+        "meta": {"quick": True, "cpus": 2, "workers": 1, "load_start": [0, 0, 0], "config": "x"},
+        "runner": B.bench_runner(quick=True, sizes=(5,), n_trees=1),
+        "platformer": B.bench_platformer(quick=True, n_levels=1),
+        "fetch": B.bench_fetch(quick=True, n_seeds=1),
+        "generation": {"fetch": gen},
+        "cache": B.bench_cache(cfg, generations=1, backend=SerialBackend()),
+        "cost": {"fetch": B.cost_breakdown(env, [tree], [0])},
+        "profile": B.profile_evaluations(tasks[:1], top=2),
+        "scaling": {
+            "tree_size": B.tree_size_scaling(env, sizes=(3,), n_trees=1),
+            "episode_length": B.episode_length_scaling((40,)),
+        },
+    }
+    report["targets"] = B.targets(report)
+    assert set(report["targets"]) == {
+        "runner_speedup",
+        "platformer_glue_overhead",
+        "fetch_glue_overhead",
+    }
+    text = B.format_report(report)
+    for heading in ("BT ticks per second", "One generation, fetch", "Fitness cache", "Targets"):
+        assert heading in text
+    json.dumps(report)  # --json prints it as one object
+
+
+def test_cli_bench_rejects_negative_workers(capsys):
+    from evobt.evo.cli import main
+
+    assert main(["bench", "--workers", "-1"]) == 2
+    assert "--workers -1" in capsys.readouterr().err
