@@ -189,13 +189,21 @@ def _deap_mut(op: Callable, g: gp.PrimitiveTree, **kw: object) -> gp.PrimitiveTr
     return child
 
 
-def _delete_child(tree: Node, rng: random.Random) -> Node | None:
+def _pick_composite(tree: Node, rng: random.Random) -> tuple[int, Node] | None:
+    """A random Sequence or Fallback of ``tree``: (preorder index, node), or None."""
     nodes = subtrees(tree)
     spots = [i for i, n in enumerate(nodes) if isinstance(n, (Sequence, Fallback))]
     if not spots:
         return None
     i = rng.choice(spots)
-    node = nodes[i]
+    return i, nodes[i]
+
+
+def _delete_child(tree: Node, rng: random.Random) -> Node | None:
+    picked = _pick_composite(tree, rng)
+    if picked is None:
+        return None
+    i, node = picked
     kids = list(node.children)
     del kids[rng.randrange(len(kids))]
     new = kids[0] if len(kids) == 1 else node.with_children(tuple(kids))
@@ -203,12 +211,10 @@ def _delete_child(tree: Node, rng: random.Random) -> Node | None:
 
 
 def _sibling_swap(tree: Node, rng: random.Random) -> Node | None:
-    nodes = subtrees(tree)
-    spots = [i for i, n in enumerate(nodes) if isinstance(n, (Sequence, Fallback))]
-    if not spots:
+    picked = _pick_composite(tree, rng)
+    if picked is None:
         return None
-    i = rng.choice(spots)
-    node = nodes[i]
+    i, node = picked
     a, b = rng.sample(range(len(node.children)), 2)
     kids = list(node.children)
     kids[a], kids[b] = kids[b], kids[a]
@@ -225,4 +231,4 @@ def _hoist(tree: Node, rng: random.Random) -> Node | None:
     return replace_at(tree, i, rng.choice(inner))
 
 
-__all__ = ["Inverter", "Limits", "Variation", "genome_ok", "is_valid"]
+__all__ = ["Limits", "Variation", "genome_ok", "is_valid"]
