@@ -30,7 +30,6 @@ from functools import partial
 from deap import gp
 from evobt.bt.nodes import (
     Fallback,
-    Inverter,
     Leaf,
     Node,
     Sequence,
