@@ -53,7 +53,10 @@ class ProcessBackend(SerialBackend):
         self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
 
     def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
-        chunk = max(1, len(tasks) // (self.workers * 4))
+        # Small chunks: a worker may finish up to one chunk after the others, so the tail
+        # is bounded by 1/16 of a worker's share; one task already runs whole episodes, so
+        # per-chunk IPC is small next to it (docs/performance.md).
+        chunk = max(1, len(tasks) // (self.workers * 16))
         out = []
         for r in self._pool.map(evaluate_task, tasks, chunksize=chunk):
             out.append(r)

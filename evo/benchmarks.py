@@ -196,13 +196,54 @@ def _bare_physics_seconds(env: BTEnv, seed: int, steps: int) -> float:
     raise ValueError(f"no bare-physics benchmark for {type(env).__name__}: platformer or fetch")
 
 
+def _timer_overhead_s(n: int = 2000) -> float:
+    """Seconds that timing one no-op call with perf_counter reports (the bias of the timed
+    steps in :func:`episode_physics_seconds`, subtracted there)."""
+    pc = time.perf_counter
+    acc = 0.0
+    for _ in range(n):
+        t0 = pc()
+        _noop()
+        acc += pc() - t0
+    return acc / n
+
+
+def episode_physics_seconds(env: BTEnv, tree: Node, seed: int) -> tuple[float, int]:
+    """Run one episode and time every ``space.step`` call inside it (the physics of the very
+    scene the tree plays: moving bodies, contacts, spawned enemies). Returns (seconds, number
+    of steps); the timer's own cost is subtracted. Needs ``env.world.space`` (both built-in
+    environments have it)."""
+    pc = time.perf_counter
+    env.reset(seed=seed)
+    space = env.world.space  # type: ignore[attr-defined]
+    real = space.step
+    acc = [0.0, 0]
+
+    def timed(dt: float) -> None:
+        t0 = pc()
+        real(dt)
+        acc[0] += pc() - t0
+        acc[1] += 1
+
+    space.step = timed  # an instance attribute shadows the method for this world only
+    runner = Runner(tree, env.leaves(), conditions=env.vocabulary())
+    while True:
+        runner.tick()
+        if env.advance():
+            break
+    runner.reset()
+    return max(0.0, acc[0] - acc[1] * _timer_overhead_s()), int(acc[1])
+
+
 def bench_platformer(quick: bool = False, n_levels: int | None = None) -> dict[str, float]:
     """Platformer, side by side: episodes of a mid-size tree (steps/s and ticks/s under BT
     control, reset excluded), bare ``space.step`` on the same levels (freshly built, the
     player standing at the start), and the time to rebuild a level's world.
 
     Keys: ``bt_steps_per_s``, ``bt_ticks_per_s``, ``bare_steps_per_s``, ``overhead_ratio``
-    (bare rate / BT rate), ``reset_ms`` (World rebuild), ``env_reset_ms`` (``env.reset`` with
+    (bare rate / BT rate), ``scene_steps_per_s`` (the ``space.step`` calls inside the same
+    episodes, timed one by one: see :func:`episode_physics_seconds`), ``scene_overhead_ratio``
+    (scene rate / BT rate), ``reset_ms`` (World rebuild), ``env_reset_ms`` (``env.reset`` with
     the level cached), ``episode_ms`` (mean wall time per episode), ``episodes``,
     ``physics_steps``, ``tree_size``."""
     from evobt.envs.platformer.env import PlatformerEnv
@@ -213,9 +254,12 @@ def bench_platformer(quick: bool = False, n_levels: int | None = None) -> dict[s
     seeds = env.seeds("train", n_levels or (10 if quick else 40))
     for s in seeds:  # generate (and cache) the levels outside the timing
         env.level_for(s)
+    run_episode(env, tree, seeds[0])  # warm-up: first-call costs are not per episode
+    episode_physics_seconds(env, tree, seeds[0])
     steps = 0
     episode_time = 0.0
     bare_time = 0.0
+    scene_time = 0.0
     for s in seeds:  # interleaved: machine noise hits both alike
         env.reset(seed=s)
         t0 = time.perf_counter()
@@ -224,6 +268,7 @@ def bench_platformer(quick: bool = False, n_levels: int | None = None) -> dict[s
         n = int(r.metrics["physics_steps"])
         steps += n
         bare_time += _bare_physics_seconds(env, s, n)
+        scene_time += episode_physics_seconds(env, tree, s)[0]
     # run_episode resets inside; time that reset separately and take it out
     t0 = time.perf_counter()
     for s in seeds:
@@ -240,11 +285,14 @@ def bench_platformer(quick: bool = False, n_levels: int | None = None) -> dict[s
 
     bt_rate = steps / bt_time
     bare_rate = steps / bare_time
+    scene_rate = steps / scene_time
     return {
         "bt_steps_per_s": bt_rate,
         "bt_ticks_per_s": bt_rate / env.steps_per_tick,
         "bare_steps_per_s": bare_rate,
         "overhead_ratio": bare_rate / bt_rate,
+        "scene_steps_per_s": scene_rate,
+        "scene_overhead_ratio": scene_rate / bt_rate,
         "reset_ms": reset * 1e3,
         "env_reset_ms": env_reset * 1e3,
         "episode_ms": episode_time / len(seeds) * 1e3,
@@ -271,7 +319,9 @@ def bench_fetch(
 
     Keys: ``episodes_per_s`` and ``steps_per_s`` under BT control (layouts cached, as in GP
     where seeds repeat), ``cold_*`` the same with layouts built, ``bare_steps_per_s``,
-    ``overhead`` (BT time per step / bare time per step), ``reset_ms`` (``env.reset``, layout
+    ``overhead`` (BT time per step / bare time per step), ``scene_steps_per_s`` and
+    ``scene_overhead`` (the same against the ``space.step`` calls timed inside the episodes,
+    :func:`episode_physics_seconds`), ``reset_ms`` (``env.reset``, layout
     cached), ``mean_steps_per_episode``, ``success_rate``."""
     from evobt.envs.fetch.env import FetchEnv
 
@@ -286,7 +336,7 @@ def bench_fetch(
     steps_per_episode = [int(r.metrics["physics_steps"]) for r in first]
     total_steps = sum(steps_per_episode)
 
-    bt_s = bare_s = 0.0
+    bt_s = bare_s = scene_s = 0.0
     for _ in range(rounds):  # interleaved, so machine noise hits both alike
         t0 = time.perf_counter()
         for s in seeds:
@@ -294,6 +344,7 @@ def bench_fetch(
         bt_s += time.perf_counter() - t0
         for s, n in zip(seeds, steps_per_episode, strict=True):
             bare_s += _bare_physics_seconds(env, s, n)
+            scene_s += episode_physics_seconds(env, tree, s)[0]
     t0 = time.perf_counter()
     for s in seeds:
         env.reset(seed=s)
@@ -311,6 +362,8 @@ def bench_fetch(
         "cold_steps_per_s": total_steps / cold_s,
         "bare_steps_per_s": steps / bare_s,
         "overhead": bt_s / bare_s,
+        "scene_steps_per_s": steps / scene_s,
+        "scene_overhead": bt_s / scene_s,
         "reset_ms": reset_s * 1e3,
     }
 
@@ -645,12 +698,14 @@ def _leaves_replaced(env: BTEnv, leaves: Mapping[str, Callable[[], Any]]) -> Ite
 def episode_cost(env: BTEnv, tree: Node, seed: int) -> dict[str, float]:
     """Where one episode's wall time goes, in seconds, measured without a profiler.
 
-    The episode runs three times (it is deterministic): once timing ``reset``, each
-    ``runner.tick()`` and each ``env.advance()``; once recording what every leaf returns; and
-    once more for the tree alone, replaying those results through C-level iterators. Then
-    ``tree`` = the replay, ``leaves`` = tick time - tree, ``physics`` = bare ``space.step`` of
-    the same scene for the same steps, ``env_glue`` = advance time - physics (sensing, state
-    reads, action effects, bookkeeping), ``reset``; plus ``ticks``, ``steps``, ``leaf_calls``."""
+    The episode runs four times (it is deterministic): once timing ``reset``, each
+    ``runner.tick()`` and each ``env.advance()``; once recording what every leaf returns; once
+    timing each ``space.step`` call (:func:`episode_physics_seconds`); and the tree alone,
+    replaying the recorded leaf results through C-level iterators. Then ``tree`` = the replay,
+    ``leaves`` = tick time - tree (conditions, actions, path planning), ``physics`` = the timed
+    steps, ``env_glue`` = advance time - physics (pymunk's Python wrapper excluded, the env's
+    own per-period work: state reads, sensors, contacts, bookkeeping), ``reset``; plus
+    ``ticks``, ``steps``, ``leaf_calls``. A part measured below zero by noise is 0."""
     pc = time.perf_counter
     t0 = pc()
     env.reset(seed=seed)
@@ -691,7 +746,9 @@ def episode_cost(env: BTEnv, tree: Node, seed: int) -> dict[str, float]:
     for _ in range(ticks):
         rtick()
     t_tree = pc() - t0
-    physics = _bare_physics_seconds(env, seed, steps)
+    physics, n_steps = episode_physics_seconds(env, tree, seed)
+    if n_steps != steps:
+        raise RuntimeError("episode is not deterministic: cannot attribute its cost")
     return {
         "reset": t_reset,
         "tree": t_tree,
@@ -714,6 +771,8 @@ def cost_breakdown(env: BTEnv, trees: list[Node], seeds: list[int]) -> dict[str,
     (``*_ms``), shares of the total (``*_share``), and µs per tick / per step."""
     for s in seeds:  # build the scenes' caches (levels, layouts) outside the timing
         env.reset(seed=s)
+    run_episode(env, trees[0], seeds[0])  # warm-up: first-call costs are not per episode
+    episode_physics_seconds(env, trees[0], seeds[0])
     total = _sum_costs([episode_cost(env, t, s) for t in trees for s in seeds])
     n = len(trees) * len(seeds)
     out: dict[str, float] = {"episodes": float(n)}
@@ -978,10 +1037,24 @@ def targets(report: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     out: dict[str, dict[str, Any]] = {}
     low = min(r["speedup"] for r in report["runner"])
     out["runner_speedup"] = {"value": low, "target": ">= 30", "ok": low >= 30}
-    p = report["platformer"]["overhead_ratio"]
-    out["platformer_glue_overhead"] = {"value": p, "target": "<= 5", "ok": p <= 5}
-    f = report["fetch"]["overhead"]
-    out["fetch_glue_overhead"] = {"value": f, "target": "<= 5", "ok": f <= 5}
+    for env, static in (
+        ("platformer", report["platformer"]["overhead_ratio"]),
+        ("fetch", report["fetch"]["overhead"]),
+    ):
+        out[f"{env}_glue_overhead"] = {
+            "value": static,
+            "target": "<= 5 (vs bare steps of the freshly built scene)",
+            "ok": static <= 5,
+        }
+    p = report["platformer"].get("scene_overhead_ratio")
+    f = report["fetch"].get("scene_overhead")
+    for env, v in (("platformer", p), ("fetch", f)):
+        if v is not None:
+            out[f"{env}_glue_overhead_in_scene"] = {
+                "value": v,
+                "target": "<= 5 (vs the steps timed inside the episodes)",
+                "ok": v <= 5,
+            }
     for env, g in report["generation"].items():
         n = report["meta"]["workers"]
         row = g.get(f"process-{n}")
@@ -1023,13 +1096,23 @@ def format_report(report: Mapping[str, Any]) -> str:
     p, f = report["platformer"], report["fetch"]
     parts.append(
         _md(
-            ["env", "steps/s under BT", "bare space.step steps/s", "overhead", "reset ms"],
+            [
+                "env",
+                "steps/s under BT",
+                "bare space.step, fresh scene",
+                "overhead",
+                "space.step inside the episodes",
+                "overhead",
+                "env.reset ms",
+            ],
             [
                 [
                     "platformer",
                     f"{p['bt_steps_per_s']:,.0f}",
                     f"{p['bare_steps_per_s']:,.0f}",
                     f"{p['overhead_ratio']:.2f}x",
+                    f"{p['scene_steps_per_s']:,.0f}",
+                    f"{p['scene_overhead_ratio']:.2f}x",
                     f"{p['env_reset_ms']:.2f} (world rebuild {p['reset_ms']:.2f})",
                 ],
                 [
@@ -1037,6 +1120,8 @@ def format_report(report: Mapping[str, Any]) -> str:
                     f"{f['steps_per_s']:,.0f}",
                     f"{f['bare_steps_per_s']:,.0f}",
                     f"{f['overhead']:.2f}x",
+                    f"{f['scene_steps_per_s']:,.0f}",
+                    f"{f['scene_overhead']:.2f}x",
                     f"{f['reset_ms']:.2f}",
                 ],
             ],

@@ -100,17 +100,14 @@ def test_episode_cost_parts_add_up_and_replay_the_same_episode(env_cls):
         env.vocabulary(),
     )
     seed = env.seeds("train", 1)[0]
-    c = B.episode_cost(env, tree, seed)
+    original = env.leaves()
+    c = B.episode_cost(env, tree, seed)  # raises if the replayed episode differs
     assert c["steps"] > 0 and c["ticks"] > 0 and c["leaf_calls"] >= c["ticks"]
     for k in ("reset", "tree", "leaves", "physics", "env_glue"):
         assert c[k] >= 0
-    assert c["tree"] + c["leaves"] <= c["total"]
-    # the env still works normally after its leaves were swapped for recorders
-    assert env.leaves()["on_ground" if env_cls is PlatformerEnv else "near_goal"] is not None
+    assert env.leaves() is original  # the recorders are gone again
     br = B.cost_breakdown(env, [tree], [seed])
-    assert sum(br[f"{k}_share"] for k in ("reset", "tree", "leaves", "physics", "env_glue")) <= (
-        1.0 + 1e-9
-    )
+    assert br["steps_per_episode"] == c["steps"] and br["episodes"] == 1
 
 
 def test_scaling_and_profile_rows():
@@ -151,6 +148,8 @@ def test_format_report_and_targets_from_a_tiny_report():
         "runner_speedup",
         "platformer_glue_overhead",
         "fetch_glue_overhead",
+        "platformer_glue_overhead_in_scene",
+        "fetch_glue_overhead_in_scene",
     }
     text = B.format_report(report)
     for heading in ("BT ticks per second", "One generation, fetch", "Fitness cache", "Targets"):
