@@ -255,8 +255,9 @@ class Evolution:
         todo = [ind for ind in population if not ind.fitness.valid]
         trees = [to_tree(ind) for ind in todo]
         seeds = self._seeds(generation)
+        best = self.logbook[-1]["best_fitness"] if len(self.logbook) else None
         with runfolder.progress_bar(
-            len(trees), f"gen {generation}/{self.cfg['generations']}", self.progress
+            len(trees), f"gen {generation}/{self.cfg['generations']}", self.progress, best
         ) as bar:
             results, evals, hits = evaluate_trees(
                 trees, seeds, self.env_spec, self.backend, self.cache, bar.update

@@ -139,8 +139,11 @@ class _NoBar:
 
 
 @contextlib.contextmanager
-def progress_bar(total: int, desc: str, enabled: bool | None) -> Iterator[Any]:
-    """A tqdm bar on a terminal (ETA, rate); silent when not a terminal or disabled."""
+def progress_bar(
+    total: int, desc: str, enabled: bool | None, best: float | None = None
+) -> Iterator[Any]:
+    """A tqdm bar of one generation's evaluations on a terminal (ETA, evaluations per second,
+    the best fitness so far); silent when not a terminal or disabled."""
     if enabled is None:
         enabled = sys.stderr.isatty()
     if not enabled or total == 0:
@@ -149,4 +152,6 @@ def progress_bar(total: int, desc: str, enabled: bool | None) -> Iterator[Any]:
     from tqdm import tqdm
 
     with tqdm(total=total, desc=desc, unit="eval", leave=False, dynamic_ncols=True) as bar:
+        if best is not None:
+            bar.set_postfix(best=f"{best:.3f}")
         yield bar
