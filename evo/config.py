@@ -41,6 +41,8 @@ class Key:
             value = float(value)
         if not isinstance(value, types):
             return False
+        if isinstance(value, list) and not all(isinstance(v, str) for v in value):
+            return False
         if self.choices is not None and value not in self.choices:
             return False
         if self.minimum is not None and value < self.minimum:
@@ -74,7 +76,13 @@ SCHEMA: dict[str, Any] = {
         "size": Key(int, 40, "an integer >= 4", minimum=4),
         "init": Key(str, "random", "'random' or 'seeded'", choices=("random", "seeded")),
         "seeded_share": Key(float, 0.25, "a number between 0 and 1", minimum=0.0, maximum=1.0),
-        "keep_planned": Key(bool, False, "true or false"),
+        "seed_trees": Key(
+            list,
+            ["plan"],
+            "a list of 'plan' (the backward-chained tree) and "
+            'tree files, e.g. ["plan", "experiments/platformer_example.bt"]',
+        ),
+        "keep_planned": Key(bool, False, "true or false (keep the seed trees in every generation)"),
         "init_min_depth": Key(int, 2, "an integer >= 1", minimum=1),
         "init_max_depth": Key(int, 4, "an integer >= 1", minimum=1),
         "plan_max_depth": Key(int, 6, "an integer >= 1", minimum=1),
@@ -207,6 +215,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: population.init_max_depth = {pop['init_max_depth']} exceeds "
             f"variation.max_depth = {var['max_depth']}"
+        )
+    if pop["init"] == "seeded" and not pop["seed_trees"]:
+        raise ConfigError(
+            f"{source}: population.init = 'seeded' needs at least one entry in "
+            'population.seed_trees (e.g. ["plan"])'
         )
     sel = cfg["selection"]
     if sel["elites"] >= pop["size"]:

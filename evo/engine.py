@@ -39,7 +39,7 @@ from evobt.evo.evaluation import (
 from evobt.evo.genome import make_pset, to_tree
 from evobt.evo.operators import Limits, Variation
 from evobt.evo.rng import deap_uses
-from evobt.evo.seeding import planned_tree
+from evobt.evo.seeding import seed_trees
 
 LOG_FIELDS = (
     "generation",
@@ -80,6 +80,7 @@ class Evolution:
         backend: SerialBackend | None = None,
         progress: bool | None = None,
         echo: Callable[[str], None] | None = None,
+        load_seeds: bool = True,
     ) -> None:
         self.cfg = cfg
         self.run_dir = Path(run_dir)
@@ -113,7 +114,15 @@ class Evolution:
         self.generation = -1
         self.total_evaluations = 0
         self.wall_seconds = 0.0
-        self.plan: Node | None = None
+        self.seed_trees: list[Node] = []
+        pop_cfg = cfg["population"]
+        if load_seeds and (pop_cfg["init"] == "seeded" or pop_cfg["keep_planned"]):
+            try:
+                self.seed_trees = seed_trees(
+                    self.env, pop_cfg["seed_trees"], pop_cfg["plan_max_depth"]
+                )
+            except ValueError as e:  # TreeError, PlanningError
+                raise ConfigError(f"population.seed_trees: {e}") from None
         self.heldout: dict[str, EvalResult] = {}
         ev = cfg["evaluation"]
         self.test_seeds = self.env.seeds("test", ev["test_episodes"]) if ev["test_episodes"] else []
@@ -151,7 +160,7 @@ class Evolution:
     def resume(cls, run_dir: Path, **kw: Any) -> Evolution:
         """The run of ``run_dir`` as its last checkpoint left it."""
         cfg = runfolder.read_config(run_dir)
-        evo = cls(cfg, run_dir, **kw)
+        evo = cls(cfg, run_dir, load_seeds=False, **kw)
         evo._restore(load_checkpoint(run_dir))
         return evo
 
@@ -168,15 +177,12 @@ class Evolution:
         pop_cfg = self.cfg["population"]
         n = pop_cfg["size"]
         population: list[Any] = []
-        if pop_cfg["init"] == "seeded" or pop_cfg["keep_planned"]:
-            self.plan = planned_tree(self.env, pop_cfg["plan_max_depth"])
         if pop_cfg["init"] == "seeded":
-            assert self.plan is not None
-            n_seeded = max(1, round(pop_cfg["seeded_share"] * n))
-            plan_genome = self.var.genome(self.plan)
-            population.append(plan_genome)
-            while len(population) < n_seeded:
-                g = self.cls(plan_genome)
+            n_seeded = max(len(self.seed_trees), round(pop_cfg["seeded_share"] * n))
+            genomes = [self.var.genome(t) for t in self.seed_trees]
+            population.extend(self.cls(g) for g in genomes)
+            while len(population) < n_seeded:  # mutants, round-robin over the seed trees
+                g = self.cls(genomes[len(population) % len(genomes)])
                 for _ in range(self.rng.randint(1, 3)):
                     g, _op = self.var.mutate(g)
                 population.append(g)
@@ -217,10 +223,11 @@ class Evolution:
             else:
                 parents = tools.selTournament(self.population, k, sel["tournament_size"])
             offspring = self._vary(parents)
-            if self.cfg["population"]["keep_planned"] and self.plan is not None:
-                plan_text = to_text(self.plan)
-                if all(to_text(to_tree(i)) != plan_text for i in elites + offspring):
-                    offspring[-1] = self.var.genome(self.plan)
+            if self.cfg["population"]["keep_planned"]:
+                present = {to_text(to_tree(i)) for i in elites + offspring}
+                missing = [t for t in self.seed_trees if to_text(t) not in present]
+                for j, tree in enumerate(missing[: len(offspring)]):
+                    offspring[-1 - j] = self.var.genome(tree)
             nxt = elites + offspring
             if self.cfg["evaluation"]["seed_policy"] == "rotate":
                 for ind in nxt:  # new seeds: every fitness must be measured again
@@ -346,7 +353,7 @@ class Evolution:
             "cache_counts": (self.cache.hits, self.cache.misses),
             "total_evaluations": self.total_evaluations,
             "wall_seconds": self.wall_seconds,
-            "plan": to_text(self.plan) if self.plan is not None else None,
+            "seed_trees": [to_text(t) for t in self.seed_trees],
             "python_random": self.rng.getstate(),
         }
 
@@ -375,7 +382,7 @@ class Evolution:
         self.cache.hits, self.cache.misses = state["cache_counts"]
         self.total_evaluations = state["total_evaluations"]
         self.wall_seconds = state["wall_seconds"]
-        self.plan = parse(state["plan"]) if state["plan"] else None
+        self.seed_trees = [parse(t) for t in state["seed_trees"]]
         self.rng.setstate(state["python_random"])
 
 

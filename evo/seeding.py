@@ -1,4 +1,5 @@
-"""Seeds for the initial population: the backward-chained tree of the environment's goals."""
+"""Seeds for the initial population: the backward-chained tree of the environment's goals,
+and trees of your own (e.g. a hand-written controller to improve on)."""
 
 from __future__ import annotations
 
@@ -14,3 +15,21 @@ def planned_tree(env: BTEnv, max_depth: int) -> Node:
     return planning.backward_chain(
         env.goals(), env.action_models(), max_depth=max_depth, conditions=env.vocabulary()
     )
+
+
+PLAN = "plan"
+
+
+def seed_trees(env: BTEnv, specs: list[str], plan_max_depth: int) -> list[Node]:
+    """The seed trees named by ``specs``: ``"plan"`` is the backward-chained tree, anything else
+    a tree file (text, JSON or XML; relative paths from the current folder) whose leaves must
+    be in the environment's vocabulary."""
+    from evobt.bt.formats import load
+
+    trees: list[Node] = []
+    for spec in specs:
+        if spec == PLAN:
+            trees.append(planned_tree(env, plan_max_depth))
+        else:
+            trees.append(load(spec, env.vocabulary()))
+    return trees

@@ -9,6 +9,7 @@ import pytest
 from evobt.bt import parse
 from evobt.evo import runfolder
 from evobt.evo.checkpoint import load_checkpoint
+from evobt.evo.config import ConfigError
 from evobt.evo.engine import Evolution
 from evobt.evo.evaluation import EvaluationError
 
@@ -132,9 +133,13 @@ def test_run_folder_is_never_silently_overwritten(tmp_path):
 
 
 def test_seeded_population_starts_with_the_planned_tree(tmp_path):
-    d = run_toy(tmp_path, generations=1, population__init="seeded")
+    d = run_toy(tmp_path, generations=0, population__init="seeded")
     state = load_checkpoint(d)
-    assert state["plan"] == "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))"
+    assert state["seed_trees"] == [
+        "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))"
+    ]
+    texts = [t for t, _v, _f in state["population"]]
+    assert state["seed_trees"][0] in texts
     # the plan reaches the goal area, which random trees of generation 0 rarely do
     assert runfolder.read_log(d)[0]["best_fitness"] > 10
 
@@ -149,7 +154,33 @@ def test_keep_planned_keeps_the_plan_in_every_generation(tmp_path):
     )
     state = load_checkpoint(d)
     texts = [t for t, _v, _f in state["population"]]
-    assert state["plan"] in texts
+    assert state["seed_trees"][0] in texts
+
+
+def test_seed_trees_from_files_join_the_first_population(tmp_path):
+    tree = tmp_path / "mine.bt"
+    tree.write_text("(-> get_key open_door (? wall_ahead move) jump)\n")
+    d = run_toy(
+        tmp_path,
+        generations=0,
+        population__init="seeded",
+        population__seed_trees=["plan", str(tree)],
+        population__seeded_share=0.5,
+    )
+    texts = [t for t, _v, _f in load_checkpoint(d)["population"]]
+    assert "(-> get_key open_door (? wall_ahead move) jump)" in texts
+    assert load_checkpoint(d)["seed_trees"][1] == texts[1]
+
+
+def test_a_bad_seed_tree_is_a_config_error_naming_the_key_and_the_leaf(tmp_path):
+    tree = tmp_path / "bad.bt"
+    tree.write_text("(-> get_kye move)\n")
+    with pytest.raises(
+        ConfigError,
+        match=r"population.seed_trees: .*bad.bt:1:5: unknown leaf "
+        r"'get_kye': did you mean 'get_key'",
+    ):
+        run_toy(tmp_path, population__init="seeded", population__seed_trees=[str(tree)])
 
 
 def test_nsga2_mode_writes_a_pareto_front_of_fitness_against_size(tmp_path):
