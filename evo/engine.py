@@ -382,7 +382,9 @@ class Evolution:
         self.cache.hits, self.cache.misses = state["cache_counts"]
         self.total_evaluations = state["total_evaluations"]
         self.wall_seconds = state["wall_seconds"]
-        self.seed_trees = [parse(t) for t in state["seed_trees"]]
+        # checkpoints written before seed_trees existed hold the single planned tree as "plan"
+        seeds = state.get("seed_trees", [state["plan"]] if state.get("plan") else [])
+        self.seed_trees = [parse(t) for t in seeds]
         self.rng.setstate(state["python_random"])
 
 
