@@ -263,8 +263,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from evobt.bt.formats import dump
 
     try:
-        tree = planning.plan(goals, env.action_models(), max_depth=args.max_depth,
-                             form=args.form, conditions=vocab)
+        tree = planning.plan(
+            goals, env.action_models(), max_depth=args.max_depth, form=args.form, conditions=vocab
+        )
     except planning.ConflictError as e:
         print(f"evobt: {e}\n  the tree without the conflicting alternatives:", file=sys.stderr)
         print(dump(e.tree, args.format, vocab).rstrip("\n"))
@@ -344,8 +345,12 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("env_name", metavar="ENV")
     pl.add_argument("--goal", action="append", help="goal condition (repeatable)")
     pl.add_argument("--max-depth", type=int, default=6)
-    pl.add_argument("--form", default="explicit", choices=["explicit", "implicit"],
-                    help="full backward-chained tree, or the two-level implicit-sequence form")
+    pl.add_argument(
+        "--form",
+        default="explicit",
+        choices=["explicit", "implicit"],
+        help="full backward-chained tree, or the two-level implicit-sequence form",
+    )
     pl.add_argument("--format", default="ascii", choices=["text", "ascii", "json", "xml", "dot"])
     pl.add_argument("--scenario")
     pl.add_argument("--env-opt", action="append", default=[], metavar="KEY=VALUE")

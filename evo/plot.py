@@ -257,8 +257,13 @@ def plot_runs(
             )
         )
     # the configs go below the figure so they never cover a curve or the other legend
-    fig.legend(handles=group_handles, loc="outside lower center", title="config", fontsize=9,
-               ncols=min(3, len(group_handles)))
+    fig.legend(
+        handles=group_handles,
+        loc="outside lower center",
+        title="config",
+        fontsize=9,
+        ncols=min(3, len(group_handles)),
+    )
     ax_fit.legend(handles=style_handles, loc="best", fontsize=9)
     ax_size.legend(
         handles=[Line2D([], [], color="0.2", ls=s, label=t) for _m, p, t, s in _CURVES if p == 1],
