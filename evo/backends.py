@@ -95,20 +95,31 @@ class DaskBackend(SerialBackend):
     def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
         from distributed import as_completed
 
+        # A scheduler round trip costs about a millisecond, as much as a short evaluation:
+        # send chunks (up to 1/8 of a worker's share, so the tail stays short).
+        size = max(1, len(tasks) // (self.workers * 8))
+        chunks = [tasks[i : i + size] for i in range(0, len(tasks), size)]
         # pure=False: identical tasks must each run (and never collapse into one key)
-        futures = self._client.map(evaluate_task, tasks, pure=False)
+        futures = self._client.map(evaluate_chunk, chunks, pure=False)
         index = {f.key: i for i, f in enumerate(futures)}
         out: list[Any] = [None] * len(tasks)
         for f in as_completed(futures):
-            out[index[f.key]] = f.result()
+            start = index[f.key] * size
+            results = f.result()
+            out[start : start + len(results)] = results
             if progress:
-                progress(1)
+                progress(len(results))
         return out
 
     def close(self) -> None:
         self._client.close()
         if self._cluster is not None:
             self._cluster.close()
+
+
+def evaluate_chunk(tasks: list[EvalTask]) -> list[EvalResult]:
+    """:func:`~evobt.evo.evaluation.evaluate_task` over ``tasks``, in order (one remote call)."""
+    return [evaluate_task(t) for t in tasks]
 
 
 def make_backend(

@@ -520,6 +520,38 @@ def _worker_cpu_s(backend: Any) -> list[float]:
     raise ValueError(f"unknown backend {backend.name!r}")
 
 
+def _serial_pass(tasks: list[Any]) -> tuple[int, float, float]:
+    """In a worker: evaluate ``tasks`` once to warm up, then once timed. Returns (pid, wall
+    seconds, CPU seconds) of the timed pass."""
+    from evobt.evo.evaluation import evaluate_task
+
+    for t in tasks:
+        evaluate_task(t)
+    c0, t0 = time.process_time(), time.perf_counter()
+    for t in tasks:
+        evaluate_task(t)
+    return os.getpid(), time.perf_counter() - t0, time.process_time() - c0
+
+
+def independent_passes(tasks: list[Any], workers: int) -> dict[str, float]:
+    """``workers`` processes each evaluate all of ``tasks`` at the same time, with no
+    scheduling between them: the slowdown of each against one process alone is what the
+    hardware (shared caches, memory, clock) takes from any parallel backend. Returns
+    ``wall_s`` and ``cpu_s`` (mean per process) and ``distinct`` (whether every pass ran in
+    its own process)."""
+    import concurrent.futures as cf
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        out = list(pool.map(_serial_pass, [tasks] * workers))
+    return {
+        "wall_s": statistics.fmean(o[1] for o in out),
+        "cpu_s": statistics.fmean(o[2] for o in out),
+        "distinct": len({o[0] for o in out}) == workers,
+    }
+
+
 def bench_generation(
     tasks: list[Any],
     *,
@@ -529,10 +561,11 @@ def bench_generation(
 ) -> dict[str, Any]:
     """Evaluations per second of one generation (``tasks``) on each backend, side by side.
 
-    Each backend is started and warmed by one full map: its start-up cost, reported as
-    ``startup_s`` = construction + first map - best later map, is excluded from the rate. Then
-    ``repeats`` rounds map the tasks on every backend in turn; the best round counts. The
-    process backend runs with 1 worker and with ``workers`` (0: all cores).
+    In each of ``repeats`` rounds, every backend in turn is started, warmed by one full map
+    (its start-up cost, ``startup_s`` = construction + first map - timed map, median over the
+    rounds, is excluded from the rate), timed on a second map, and closed, so only one backend
+    is alive at a time; the best round counts. The process backend runs with 1 worker and
+    with ``workers`` (0: all cores).
 
     On a machine shared with other jobs, wall-clock speedup measures the share of the cores
     the run got as much as the backend, so CPU time is measured too (per worker, in the best
@@ -544,8 +577,9 @@ def bench_generation(
     ``speedup`` (serial best / best), ``efficiency`` (speedup / workers), ``cpu_s``,
     ``worker_cpu_s``, ``cpu_efficiency``, ``projected_efficiency``, ``busy`` (workers' CPU /
     (workers x wall)), ``peak_mb`` (per worker), ``same_results`` (fitnesses bit-identical to
-    the first backend). Also ``tasks``, ``episodes``, ``steps`` and the load average before
-    and after."""
+    the first backend). Also ``tasks``, ``episodes``, ``steps``, the load average before and
+    after, and ``independent`` (:func:`independent_passes` with ``workers`` processes, with
+    ``ceiling`` = serial time / their time: the efficiency no backend can beat here)."""
     from evobt.evo.backends import make_backend
 
     n = workers or os.cpu_count() or 1
@@ -565,30 +599,29 @@ def bench_generation(
         raise ValueError("bench_generation needs at least one task")
     load_before = os.getloadavg()
     out: dict[str, Any] = {"tasks": len(tasks)}
-    with contextlib.ExitStack() as stack:
-        live: dict[str, Any] = {}
-        first: dict[str, float] = {}
-        reference: list[float] | None = None
-        same: dict[str, bool] = {}
+    reference: list[float] | None = None
+    same: dict[str, bool] = {label: True for label, _n, _w in specs}
+    times: dict[str, list[float]] = {label: [] for label, _n, _w in specs}
+    startup: dict[str, list[float]] = {label: [] for label, _n, _w in specs}
+    cpu: dict[str, tuple[float, list[float]]] = {}
+    peak: dict[str, list[float]] = {}
+    for _ in range(repeats):
+        # One backend alive at a time: a live dask client or pool thread in this process
+        # would slow the serial baseline (GIL) and flatter the parallel speedups.
         for label, name, w in specs:
             t0 = time.perf_counter()
-            b = stack.enter_context(make_backend(name, workers=w))
-            res = b.map(tasks)
-            first[label] = time.perf_counter() - t0
-            live[label] = b
-            fits = [r.fitness for r in res]
-            errors = [r.error for r in res if r.error]
-            if errors:
-                raise RuntimeError(f"benchmark evaluation failed on {label}: {errors[0]}")
-            if reference is None:
-                reference = fits
-                out["episodes"] = sum(r.episodes for r in res)
-                out["steps"] = sum(r.steps for r in res)
-            same[label] = fits == reference
-        times: dict[str, list[float]] = {label: [] for label in live}
-        cpu: dict[str, tuple[float, list[float]]] = {}
-        for _ in range(repeats):
-            for label, b in live.items():
+            with make_backend(name, workers=w) as b:
+                res = b.map(tasks)  # warm: workers started, envs and layouts cached
+                first = time.perf_counter() - t0
+                errors = [r.error for r in res if r.error]
+                if errors:
+                    raise RuntimeError(f"benchmark evaluation failed on {label}: {errors[0]}")
+                fits = [r.fitness for r in res]
+                if reference is None:
+                    reference = fits
+                    out["episodes"] = sum(r.episodes for r in res)
+                    out["steps"] = sum(r.steps for r in res)
+                same[label] = same[label] and fits == reference
                 w0, p0 = _worker_cpu_s(b), time.process_time()
                 t0 = time.perf_counter()
                 b.map(tasks)
@@ -596,32 +629,37 @@ def bench_generation(
                 p1, w1 = time.process_time(), _worker_cpu_s(b)
                 if not times[label] or wall < min(times[label]):
                     per_worker = [b1 - a1 for a1, b1 in zip(w0, w1, strict=True)]
-                    parent = 0.0 if b.name == "serial" else p1 - p0
-                    cpu[label] = (parent, per_worker)
+                    cpu[label] = (0.0 if b.name == "serial" else p1 - p0, per_worker)
                 times[label].append(wall)
-        serial_cpu = sum(cpu["serial"][1]) if "serial" in cpu else None
-        serial_best = min(times["serial"]) if "serial" in times else None
-        for label, _name, w in specs:
-            best = min(times[label])
-            parent, per_worker = cpu[label]
-            row: dict[str, Any] = {
-                "workers": w,
-                "evals_per_s": len(tasks) / best,
-                "best_s": best,
-                "median_s": statistics.median(times[label]),
-                "startup_s": max(0.0, first[label] - best),
-                "cpu_s": parent + sum(per_worker),
-                "worker_cpu_s": per_worker,
-                "busy": sum(per_worker) / (w * best),
-                "peak_mb": worker_peak_memory_mb(live[label]),
-                "same_results": same[label],
-            }
-            if serial_best is not None and serial_cpu is not None:
-                row["speedup"] = serial_best / best
-                row["efficiency"] = serial_best / best / w
-                row["cpu_efficiency"] = serial_cpu / row["cpu_s"]
-                row["projected_efficiency"] = serial_cpu / (w * max(max(per_worker), parent))
-            out[label] = row
+                startup[label].append(max(0.0, first - wall))
+                peak[label] = worker_peak_memory_mb(b)
+    serial_cpu = sum(cpu["serial"][1]) if "serial" in cpu else None
+    serial_best = min(times["serial"]) if "serial" in times else None
+    for label, _name, w in specs:
+        best = min(times[label])
+        parent, per_worker = cpu[label]
+        row: dict[str, Any] = {
+            "workers": w,
+            "evals_per_s": len(tasks) / best,
+            "best_s": best,
+            "median_s": statistics.median(times[label]),
+            "startup_s": statistics.median(startup[label]),
+            "cpu_s": parent + sum(per_worker),
+            "worker_cpu_s": per_worker,
+            "busy": sum(per_worker) / (w * best),
+            "peak_mb": peak[label],
+            "same_results": same[label],
+        }
+        if serial_best is not None and serial_cpu is not None:
+            row["speedup"] = serial_best / best
+            row["efficiency"] = serial_best / best / w
+            row["cpu_efficiency"] = serial_cpu / row["cpu_s"]
+            row["projected_efficiency"] = serial_cpu / (w * max(max(per_worker), parent))
+        out[label] = row
+    if serial_best is not None and n > 1 and "process" in backends:
+        ind = independent_passes(tasks, n)
+        ind["ceiling"] = serial_best / ind["wall_s"]
+        out["independent"] = ind
     out["load_before"] = list(load_before)
     out["load_after"] = list(os.getloadavg())
     return out
@@ -1183,7 +1221,7 @@ def format_report(report: Mapping[str, Any]) -> str:
         ]
         rows = []
         for label, r in g.items():
-            if not isinstance(r, dict):
+            if not isinstance(r, dict) or label == "independent":
                 continue
             rows.append(
                 [
@@ -1199,6 +1237,15 @@ def format_report(report: Mapping[str, Any]) -> str:
                     "yes" if r["same_results"] else "NO",
                 ]
             )
+        ind = g.get("independent")
+        if ind:
+            parts.append(
+                f"Hardware ceiling: {report['meta']['workers']} independent processes each "
+                f"evaluating the whole generation at once take {ind['wall_s']:.2f} s each "
+                f"(serial alone: {g['serial']['best_s']:.2f} s): at most "
+                f"{ind['ceiling']:.0%} efficiency for any backend on this machine now."
+            )
+            parts.append("")
         parts.append(
             _md(
                 [
