@@ -51,21 +51,37 @@ class ProcessBackend(SerialBackend):
         self.workers = workers or os.cpu_count() or 1
         ctx = multiprocessing.get_context(start_method)
         self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+        self._task_s = 0.0  # mean task duration of the last map (chunking only)
 
     def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
-        # Small chunks: a worker may finish up to one chunk after the others, so the tail
-        # is bounded by 1/16 of a worker's share; one task already runs whole episodes, so
-        # per-chunk IPC is small next to it (docs/performance.md).
-        chunk = max(1, len(tasks) // (self.workers * 16))
+        chunk = chunk_size(len(tasks), self.workers, self._task_s)
         out = []
         for r in self._pool.map(evaluate_task, tasks, chunksize=chunk):
             out.append(r)
             if progress:
                 progress(1)
+        if out:
+            self._task_s = sum(r.seconds for r in out) / len(out)
         return out
 
     def close(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+#: a chunk should hold at least this much work (seconds): one round trip through the pool
+#: costs a few hundred microseconds of this process's time
+CHUNK_SECONDS = 0.02
+
+
+def chunk_size(n_tasks: int, workers: int, task_seconds: float = 0.0) -> int:
+    """Tasks per chunk for a pool of ``workers``: enough for ``CHUNK_SECONDS`` of work when
+    tasks are known to take ``task_seconds`` each (0: unknown), but at most 1/8 of a worker's
+    share (a worker may finish up to one chunk after the others), and at least 1. Chunking
+    changes only the speed, never the results or their order."""
+    share_cap = max(1, n_tasks // (workers * 8))
+    if task_seconds <= 0.0:
+        return max(1, n_tasks // (workers * 16))
+    return max(1, min(share_cap, round(CHUNK_SECONDS / task_seconds)))
 
 
 class DaskBackend(SerialBackend):

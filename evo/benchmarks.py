@@ -520,23 +520,30 @@ def _worker_cpu_s(backend: Any) -> list[float]:
     raise ValueError(f"unknown backend {backend.name!r}")
 
 
-def _serial_pass(tasks: list[Any]) -> tuple[int, float, float]:
-    """In a worker: evaluate ``tasks`` once to warm up, then once timed. Returns (pid, wall
-    seconds, CPU seconds) of the timed pass."""
+def _serial_pass(tasks: list[Any], min_s: float = 1.0) -> tuple[int, float, float]:
+    """In a worker: evaluate ``tasks`` for at least ``min_s`` seconds to warm up (and to let
+    the other workers start), then repeatedly for at least ``min_s`` timed. Returns (pid, wall
+    seconds, CPU seconds) per timed pass."""
     from evobt.evo.evaluation import evaluate_task
 
-    for t in tasks:
-        evaluate_task(t)
+    t0 = time.perf_counter()
+    while time.perf_counter() - t0 < min_s:
+        for t in tasks:
+            evaluate_task(t)
+    passes = 0
     c0, t0 = time.process_time(), time.perf_counter()
-    for t in tasks:
-        evaluate_task(t)
-    return os.getpid(), time.perf_counter() - t0, time.process_time() - c0
+    while passes == 0 or time.perf_counter() - t0 < min_s:
+        for t in tasks:
+            evaluate_task(t)
+        passes += 1
+    return os.getpid(), (time.perf_counter() - t0) / passes, (time.process_time() - c0) / passes
 
 
-def independent_passes(tasks: list[Any], workers: int) -> dict[str, float]:
+def independent_passes(tasks: list[Any], workers: int, min_s: float = 1.0) -> dict[str, float]:
     """``workers`` processes each evaluate all of ``tasks`` at the same time, with no
     scheduling between them: the slowdown of each against one process alone is what the
-    hardware (shared caches, memory, clock) takes from any parallel backend. Returns
+    hardware (shared caches, memory, clock) and the other jobs on the machine take from any
+    parallel backend; each process warms up and then times for ``min_s`` seconds. Returns
     ``wall_s`` and ``cpu_s`` (mean per process) and ``distinct`` (whether every pass ran in
     its own process)."""
     import concurrent.futures as cf
@@ -544,7 +551,7 @@ def independent_passes(tasks: list[Any], workers: int) -> dict[str, float]:
 
     ctx = multiprocessing.get_context("spawn")
     with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        out = list(pool.map(_serial_pass, [tasks] * workers))
+        out = list(pool.map(_serial_pass, [tasks] * workers, [min_s] * workers))
     return {
         "wall_s": statistics.fmean(o[1] for o in out),
         "cpu_s": statistics.fmean(o[2] for o in out),

@@ -162,3 +162,22 @@ def test_cli_bench_rejects_negative_workers(capsys):
 
     assert main(["bench", "--workers", "-1"]) == 2
     assert "--workers -1" in capsys.readouterr().err
+
+
+def test_chunk_size_bounds_the_tail_and_amortises_round_trips():
+    from evobt.evo.backends import CHUNK_SECONDS, chunk_size
+
+    assert chunk_size(62, 2) == 1  # unknown task cost: small chunks
+    assert chunk_size(1000, 2) == 31
+    assert chunk_size(0, 4) == 1
+    # tiny tasks: enough work per chunk, but never more than 1/8 of a worker's share
+    assert chunk_size(48, 2, 0.003) == 3
+    assert chunk_size(10_000, 2, 0.001) == round(CHUNK_SECONDS / 0.001)
+    assert chunk_size(64, 2, 1.0) == 1  # long tasks: one each
+
+
+def test_independent_passes_report_time_per_pass():
+    tasks = B.generation_tasks(tiny_fetch_config())[:1]
+    ind = B.independent_passes(tasks, 2, min_s=0.01)
+    # whether both passes got their own process depends on start-up timing: reported only
+    assert isinstance(ind["distinct"], bool) and ind["wall_s"] > 0 and ind["cpu_s"] >= 0
