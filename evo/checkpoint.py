@@ -23,11 +23,20 @@ def write_atomic(path: Path, data: bytes | str) -> None:
             f.write(raw)
             f.flush()
             os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)  # mkstemp makes 0600 files; run folders are meant to be shared
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be read: names the file and what is wrong."""
+
+
+def has_checkpoint(run_dir: Path) -> bool:
+    return (Path(run_dir) / CHECKPOINT).is_file()
 
 
 def save_checkpoint(run_dir: Path, state: dict[str, Any]) -> None:
@@ -40,8 +49,17 @@ def load_checkpoint(run_dir: Path) -> dict[str, Any]:
     path = Path(run_dir) / CHECKPOINT
     if not path.is_file():
         raise FileNotFoundError(f"{run_dir}: no {CHECKPOINT}; is this an evobt run folder?")
-    with open(path, "rb") as f:
-        state = pickle.load(f)
-    if state.get("version") != VERSION:
-        raise ValueError(f"{path}: checkpoint version {state.get('version')} is not {VERSION}")
+    try:
+        with open(path, "rb") as f:
+            state = pickle.load(f)
+    except Exception as e:  # noqa: BLE001 - any unpickling failure means a damaged file
+        raise CheckpointError(
+            f"{path}: damaged checkpoint ({type(e).__name__}: {e}); the run folder's other "
+            "files are intact, but this run cannot be resumed from it"
+        ) from None
+    if not isinstance(state, dict) or state.get("version") != VERSION:
+        version = state.get("version") if isinstance(state, dict) else None
+        raise CheckpointError(
+            f"{path}: not an evobt checkpoint of version {VERSION} (found version {version!r})"
+        )
     return state

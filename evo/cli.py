@@ -197,6 +197,8 @@ def _success(metrics: dict[str, float]) -> float:
 def cmd_eval(args: argparse.Namespace) -> int:
     from evobt.envs.episode import run_episode
 
+    if args.episodes < 1:
+        raise UserError(f"--episodes {args.episodes}: expected at least 1")
     env = _env(args.env, _env_options(args))
     tree = load_tree(args.tree, env.vocabulary())
     seeds = [args.seed] if args.seed is not None else env.seeds(args.levels, args.episodes)
@@ -376,6 +378,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as e:
         print(f"evobt: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except OSError as e:  # unreadable files, unreachable dask schedulers
+        print(f"evobt: error: {e}", file=sys.stderr)
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":

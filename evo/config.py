@@ -9,6 +9,8 @@ overrides and validates. Errors name the file, the key, the value and what is ex
 from __future__ import annotations
 
 import copy
+import math
+import re
 import tomllib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -39,6 +41,8 @@ class Key:
             return False
         if float in types and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
+        if isinstance(value, float) and not math.isfinite(value):
+            return False
         if not isinstance(value, types):
             return False
         if isinstance(value, list) and not all(isinstance(v, str) for v in value):
@@ -62,7 +66,7 @@ MUTATION_OPERATORS = (
 )
 
 SCHEMA: dict[str, Any] = {
-    "name": Key(str, "", "a run name (letters, digits, - and _); empty: the config's file name"),
+    "name": Key(str, "", "a run name (letters, digits, ., - and _); empty: the config's file name"),
     "seed": Key(int, 1, "an integer >= 0", minimum=0),
     "generations": Key(int, 20, "an integer >= 1", minimum=1),
     "env": {
@@ -202,8 +206,16 @@ def apply_override(cfg: dict[str, Any], assignment: str) -> None:
     node[parts[-1]] = _parse_value(raw.strip())
 
 
+_RUN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")
+
+
 def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
-    """Checks that involve several keys."""
+    """Checks that involve several keys, and the run name."""
+    if cfg["name"] and not _RUN_NAME.match(cfg["name"]):
+        raise ConfigError(
+            f"{source}: key 'name' = {cfg['name']!r}: expected letters, digits, "
+            "'.', '-' and '_' (it names the run folder)"
+        )
     pop = cfg["population"]
     if pop["init_min_depth"] > pop["init_max_depth"]:
         raise ConfigError(
@@ -211,6 +223,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"population.init_max_depth = {pop['init_max_depth']}"
         )
     var = cfg["variation"]
+    if pop["init_min_depth"] > var["max_size"]:
+        raise ConfigError(
+            f"{source}: population.init_min_depth = {pop['init_min_depth']} cannot fit in "
+            f"variation.max_size = {var['max_size']} nodes (a tree of depth d has at least d)"
+        )
     if pop["init_max_depth"] > var["max_depth"]:
         raise ConfigError(
             f"{source}: population.init_max_depth = {pop['init_max_depth']} exceeds "

@@ -27,19 +27,23 @@ from evobt.envs.base import BTEnv
 from evobt.envs.registry import make
 from evobt.evo import runfolder
 from evobt.evo.backends import SerialBackend, make_backend
-from evobt.evo.checkpoint import load_checkpoint, save_checkpoint
+from evobt.evo.checkpoint import (
+    CheckpointError,
+    has_checkpoint,
+    load_checkpoint,
+    save_checkpoint,
+)
 from evobt.evo.config import ConfigError, env_options
 from evobt.evo.evaluation import (
     EnvSpec,
-    EvalResult,
     EvaluationError,
     FitnessCache,
     evaluate_trees,
 )
 from evobt.evo.genome import make_pset, to_tree
-from evobt.evo.operators import Limits, Variation
+from evobt.evo.operators import Limits, Variation, genome_ok
 from evobt.evo.rng import deap_uses
-from evobt.evo.seeding import seed_trees
+from evobt.evo.seeding import seed_tree
 
 LOG_FIELDS = (
     "generation",
@@ -117,15 +121,30 @@ class Evolution:
         self.seed_trees: list[Node] = []
         pop_cfg = cfg["population"]
         if load_seeds and (pop_cfg["init"] == "seeded" or pop_cfg["keep_planned"]):
-            try:
-                self.seed_trees = seed_trees(
-                    self.env, pop_cfg["seed_trees"], pop_cfg["plan_max_depth"]
-                )
-            except ValueError as e:  # TreeError, PlanningError
-                raise ConfigError(f"population.seed_trees: {e}") from None
-        self.heldout: dict[str, EvalResult] = {}
+            self.seed_trees = self._load_seeds()
         ev = cfg["evaluation"]
         self.test_seeds = self.env.seeds("test", ev["test_episodes"]) if ev["test_episodes"] else []
+
+    def _load_seeds(self) -> list[Node]:
+        """The seed trees as genomes see them (composites of more than four children nested),
+        each checked against the validity rules and limits; errors name the entry."""
+        pop_cfg = self.cfg["population"]
+        out = []
+        for spec in pop_cfg["seed_trees"]:
+            try:
+                genome = self.var.genome(seed_tree(self.env, spec, pop_cfg["plan_max_depth"]))
+            except ValueError as e:  # TreeError, PlanningError, a kind GP does not use
+                raise ConfigError(f"population.seed_trees entry {spec!r}: {e}") from None
+            if not genome_ok(genome, self.vocabulary, self.limits):
+                raise ConfigError(
+                    f"population.seed_trees entry {spec!r}: the tree ({len(genome)} nodes, "
+                    f"depth {genome.height + 1}) breaks variation.max_size = "
+                    f"{self.limits.max_size} or variation.max_depth = {self.limits.max_depth}, "
+                    "or the validity rules (at least one action; no Sequence ending in a "
+                    "condition)"
+                )
+            out.append(to_tree(genome))
+        return out
 
     # -- public -----------------------------------------------------------------------------
 
@@ -158,10 +177,20 @@ class Evolution:
 
     @classmethod
     def resume(cls, run_dir: Path, **kw: Any) -> Evolution:
-        """The run of ``run_dir`` as its last checkpoint left it."""
+        """The run of ``run_dir`` as its last checkpoint left it; a run killed before its first
+        checkpoint starts again from generation 0."""
         cfg = runfolder.read_config(run_dir)
+        if not has_checkpoint(run_dir):
+            return cls(cfg, run_dir, **kw)
         evo = cls(cfg, run_dir, load_seeds=False, **kw)
-        evo._restore(load_checkpoint(run_dir))
+        state = load_checkpoint(run_dir)
+        try:
+            evo._restore(state)
+        except (KeyError, TypeError, ValueError, IndexError) as e:
+            raise CheckpointError(
+                f"{Path(run_dir) / 'checkpoint.pkl'}: incomplete or from another evobt version "
+                f"({type(e).__name__}: {e})"
+            ) from None
         return evo
 
     # -- generations ------------------------------------------------------------------------
@@ -204,9 +233,13 @@ class Evolution:
         sel = self.cfg["selection"]
         if self.multi:
             parents = tools.selTournamentDCD(self.population, n)
-            offspring = self._vary(parents)
-            evals, hits = self._evaluate(offspring, g)
-            nxt = tools.selNSGA2(self.population + offspring, n)
+            offspring = self._keep_seeds(self._vary(parents), [])
+            pool = self.population + offspring
+            if self.cfg["evaluation"]["seed_policy"] == "rotate":
+                for ind in pool:  # new seeds: parents are measured again, on the same footing
+                    del ind.fitness.values
+            evals, hits = self._evaluate(pool, g)
+            nxt = tools.selNSGA2(pool, n)
         else:
             elites = [self.cls(e) for e in tools.selBest(self.population, sel["elites"])]
             for e, src in zip(elites, tools.selBest(self.population, sel["elites"]), strict=True):
@@ -222,12 +255,7 @@ class Evolution:
                 )
             else:
                 parents = tools.selTournament(self.population, k, sel["tournament_size"])
-            offspring = self._vary(parents)
-            if self.cfg["population"]["keep_planned"]:
-                present = {to_text(to_tree(i)) for i in elites + offspring}
-                missing = [t for t in self.seed_trees if to_text(t) not in present]
-                for j, tree in enumerate(missing[: len(offspring)]):
-                    offspring[-1 - j] = self.var.genome(tree)
+            offspring = self._keep_seeds(self._vary(parents), elites)
             nxt = elites + offspring
             if self.cfg["evaluation"]["seed_policy"] == "rotate":
                 for ind in nxt:  # new seeds: every fitness must be measured again
@@ -236,6 +264,17 @@ class Evolution:
         self.population = nxt
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start)
+
+    def _keep_seeds(self, offspring: list[Any], elites: list[Any]) -> list[Any]:
+        """With ``keep_planned``, seed trees missing from the next generation replace the last
+        offspring."""
+        if not self.cfg["population"]["keep_planned"]:
+            return offspring
+        present = {to_text(to_tree(i)) for i in elites + offspring}
+        missing = [t for t in self.seed_trees if to_text(t) not in present]
+        for j, tree in enumerate(missing[: len(offspring)]):
+            offspring[-1 - j] = self.var.genome(tree)
+        return offspring
 
     def _vary(self, parents: list[Any]) -> list[Any]:
         vc = self.cfg["variation"]
@@ -317,7 +356,7 @@ class Evolution:
             "cache_hits": hits,
             "episodes": evals * k,
             "best_fitness": self._task_of(best),
-            "best_objective": best.fitness.values[0],
+            "best_objective": float("nan") if self.multi else best.fitness.values[0],
             "mean_fitness": statistics.fmean(tasks),
             "median_fitness": statistics.median(tasks),
             "std_fitness": statistics.pstdev(tasks),
@@ -340,8 +379,17 @@ class Evolution:
     # -- checkpoint -------------------------------------------------------------------------
 
     def _state(self) -> dict[str, Any]:
-        def pack(inds: list[Any]) -> list[tuple[str, tuple[float, ...], float]]:
-            return [(to_text(to_tree(i)), tuple(i.fitness.values), i.task_fitness) for i in inds]
+        def pack(inds: list[Any]) -> list[tuple[str, tuple[float, ...], float, float | None]]:
+            # NSGA-II's tournament reads the crowding distance the last selection assigned
+            return [
+                (
+                    to_text(to_tree(i)),
+                    tuple(i.fitness.values),
+                    i.task_fitness,
+                    getattr(i.fitness, "crowding_dist", None),
+                )
+                for i in inds
+            ]
 
         return {
             "generation": self.generation,
@@ -358,12 +406,14 @@ class Evolution:
         }
 
     def _restore(self, state: dict[str, Any]) -> None:
-        def unpack(items: list[tuple[str, tuple[float, ...], float]]) -> list[Any]:
+        def unpack(items: list[tuple[Any, ...]]) -> list[Any]:
             out = []
-            for text, values, task in items:
+            for text, values, task, *rest in items:
                 ind = self.var.genome(parse(text))
                 ind.fitness.values = values
                 ind.task_fitness = task
+                if rest and rest[0] is not None:
+                    ind.fitness.crowding_dist = rest[0]
                 out.append(ind)
             return out
 

@@ -14,9 +14,9 @@ means: swapping two children changes priorities without changing content), ``ins
 
 Validity (:func:`is_valid`): the tree has at least one action, and no Sequence ends with a
 condition (it could never act after its last check: useless, as the GP literature notes).
-Every operator returns a valid child within the size and depth limits, or an unchanged copy of
-its parent after a few failed attempts. All randomness comes from Python's ``random`` module,
-through the ``rng`` given to :class:`Variation` (DEAP's own operators are pointed at the same
+Every operator returns a valid child within the size and depth limits that differs from its
+parent, or an unchanged copy of its parent after a few failed attempts. All randomness comes
+from the ``rng`` given to :class:`Variation` (DEAP's own operators are pointed at the same
 generator by :func:`evobt.evo.rng.deap_uses`).
 """
 
@@ -137,13 +137,19 @@ class Variation:
         return self.cls(a), self.cls(b)
 
     def mutate(self, g: gp.PrimitiveTree) -> tuple[gp.PrimitiveTree, str]:
-        """One mutation chosen by weight; returns the child and the operator's name."""
+        """One mutation chosen by weight; returns the child and the operator's name. A draw
+        that breaks the rules or changes nothing is retried; after a few failed draws (or with
+        no operator enabled) the child is an unchanged copy, named ``"none"``."""
         names = [m[0] for m in self.mutations]
         weights = [m[2] for m in self.mutations]
-        for _ in range(ATTEMPTS):
+        for _ in range(ATTEMPTS if names else 0):
             i = self.rng.choices(range(len(names)), weights=weights)[0]
             child = self.mutations[i][1](self.cls(g))
-            if child is not None and genome_ok(child, self.vocabulary, self.limits):
+            if (
+                child is not None
+                and list(child) != list(g)
+                and genome_ok(child, self.vocabulary, self.limits)
+            ):
                 return child, names[i]
         return self.cls(g), "none"
 

@@ -38,6 +38,8 @@ def new_run_dir(cfg: dict[str, Any], out: str | Path | None, root: str | Path = 
     ``root/<name>``, or ``root/<name>-2``, ``-3``... when taken: never overwritten."""
     if out is not None:
         path = Path(out)
+        if path.exists() and not path.is_dir():
+            raise FileExistsError(f"--out {path} is a file: expected a new or empty folder")
         if path.exists() and any(path.iterdir()):
             raise FileExistsError(
                 f"{path} exists and is not empty: choose another --out, or continue that run "
@@ -62,7 +64,11 @@ def read_config(run_dir: str | Path) -> dict[str, Any]:
     path = Path(run_dir) / CONFIG
     if not path.is_file():
         raise ConfigError(f"{run_dir}: no {CONFIG}; is this an evobt run folder?")
-    return resolve(tomllib.loads(path.read_text(encoding="utf-8")), source=str(path))
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError(f"{path}: invalid TOML: {e}") from None
+    return resolve(raw, source=str(path))
 
 
 def _csv(rows: list[dict[str, Any]], fields: list[str]) -> str:
@@ -100,7 +106,7 @@ def write_generation(evo: Evolution, best_tree: Node, row: dict[str, Any]) -> No
             {
                 "rank": i + 1,
                 "fitness": evo._task_of(ind),
-                "objective": ind.fitness.values[0],
+                "objective": float("nan") if evo.multi else ind.fitness.values[0],
                 "size": len(ind),
                 "tree": to_text(to_tree(ind)),
             }

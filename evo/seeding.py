@@ -20,16 +20,12 @@ def planned_tree(env: BTEnv, max_depth: int) -> Node:
 PLAN = "plan"
 
 
-def seed_trees(env: BTEnv, specs: list[str], plan_max_depth: int) -> list[Node]:
-    """The seed trees named by ``specs``: ``"plan"`` is the backward-chained tree, anything else
-    a tree file (text, JSON or XML; relative paths from the current folder) whose leaves must
-    be in the environment's vocabulary."""
+def seed_tree(env: BTEnv, spec: str, plan_max_depth: int) -> Node:
+    """The seed tree named by ``spec``: ``"plan"`` is the backward-chained tree, anything else
+    a tree file (text, JSON or XML; a relative path is taken from the current folder) whose
+    leaves must be in the environment's vocabulary."""
     from evobt.bt.formats import load
 
-    trees: list[Node] = []
-    for spec in specs:
-        if spec == PLAN:
-            trees.append(planned_tree(env, plan_max_depth))
-        else:
-            trees.append(load(spec, env.vocabulary()))
-    return trees
+    if spec == PLAN:
+        return planned_tree(env, plan_max_depth)
+    return load(spec, env.vocabulary())

@@ -30,9 +30,10 @@ def toy_config(**over):
 
 def run_toy(tmp: Path, out: str = "run", generations=None, **over) -> Path:
     cfg = toy_config(**over)
-    d = runfolder.new_run_dir(cfg, tmp / out)
-    Evolution(cfg, d, progress=False).run(generations)
-    return d
+    evo = Evolution(cfg, tmp / out, progress=False)  # validates before making the folder
+    runfolder.new_run_dir(cfg, tmp / out)
+    evo.run(generations)
+    return tmp / out
 
 
 def log_without_time(run_dir: Path) -> list[dict[str, str]]:

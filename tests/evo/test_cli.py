@@ -20,6 +20,7 @@ def run_cli(*args: str) -> subprocess.CompletedProcess:
         (["run", "no_such.toml"], "no such config file"),
         (["vocab", "fetchh"], "did you mean 'fetch'"),
         (["resume", "no_such_dir"], "no such run folder"),
+        (["eval", "move", "--env", "toy_env:ToyEnv", "--episodes", "0"], "expected at least 1"),
     ],
 )
 def test_bad_input_gives_one_clear_line_and_no_traceback(args, message, capsys):
@@ -103,3 +104,12 @@ def test_plan_prints_the_backward_chained_tree(capsys):
     )
     assert main(["plan", "toy_env:ToyEnv", "--goal", "at_gaol"]) == 2
     assert "did you mean 'at_goal'" in capsys.readouterr().err
+
+
+def test_out_pointing_at_a_file_is_refused(tmp_path, capsys):
+    f = tmp_path / "afile"
+    f.write_text("x")
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[env]\nname = "toy_env:ToyEnv"\n[evaluation]\nbackend = "serial"\n')
+    assert main(["run", str(cfg), "--out", str(f), "-q"]) == 2
+    assert "is a file" in capsys.readouterr().err

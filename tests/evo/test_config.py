@@ -69,3 +69,43 @@ def test_run_name_defaults_to_the_config_file_name(tmp_path):
     f = tmp_path / "my_study.toml"
     f.write_text("")
     assert load_config(f)["name"] == "my_study"
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
+def test_non_finite_numbers_are_rejected(value):
+    cfg = defaults()
+    apply_override(cfg, f"selection.parsimony={value}")
+    with pytest.raises(ConfigError, match=r"'selection.parsimony' = .*expected a number >= 0"):
+        resolve(cfg)
+
+
+@pytest.mark.parametrize("name", ["../../x", "a/b", " spaced"])
+def test_run_name_cannot_leave_the_results_folder(name):
+    with pytest.raises(ConfigError, match="key 'name'"):
+        resolve({"name": name})
+
+
+def test_min_depth_that_cannot_fit_the_size_limit_is_rejected():
+    with pytest.raises(ConfigError, match="init_min_depth = 5 cannot fit"):
+        resolve(
+            {"population": {"init_min_depth": 5, "init_max_depth": 6}, "variation": {"max_size": 3}}
+        )
+
+
+def test_every_shipped_experiment_config_loads_and_builds_its_environment():
+    from pathlib import Path
+
+    from evobt.evo.engine import Evolution
+
+    configs = sorted((Path(__file__).parents[2] / "experiments").glob("*.toml"))
+    assert len(configs) >= 10
+    root = Path(__file__).parents[2]
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(root)  # seed tree paths are relative to the repository root
+    try:
+        for path in configs:
+            Evolution(load_config(path), root / "unused")  # raises on any bad key or option
+    finally:
+        os.chdir(cwd)

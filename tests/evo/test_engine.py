@@ -138,7 +138,7 @@ def test_seeded_population_starts_with_the_planned_tree(tmp_path):
     assert state["seed_trees"] == [
         "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))"
     ]
-    texts = [t for t, _v, _f in state["population"]]
+    texts = [t for t, *_ in state["population"]]
     assert state["seed_trees"][0] in texts
     # the plan reaches the goal area, which random trees of generation 0 rarely do
     assert runfolder.read_log(d)[0]["best_fitness"] > 10
@@ -153,7 +153,7 @@ def test_keep_planned_keeps_the_plan_in_every_generation(tmp_path):
         selection__elites=0,
     )
     state = load_checkpoint(d)
-    texts = [t for t, _v, _f in state["population"]]
+    texts = [t for t, *_ in state["population"]]
     assert state["seed_trees"][0] in texts
 
 
@@ -167,7 +167,7 @@ def test_seed_trees_from_files_join_the_first_population(tmp_path):
         population__seed_trees=["plan", str(tree)],
         population__seeded_share=0.5,
     )
-    texts = [t for t, _v, _f in load_checkpoint(d)["population"]]
+    texts = [t for t, *_ in load_checkpoint(d)["population"]]
     assert "(-> get_key open_door (? wall_ahead move) jump)" in texts
     assert load_checkpoint(d)["seed_trees"][1] == texts[1]
 
@@ -177,7 +177,7 @@ def test_a_bad_seed_tree_is_a_config_error_naming_the_key_and_the_leaf(tmp_path)
     tree.write_text("(-> get_kye move)\n")
     with pytest.raises(
         ConfigError,
-        match=r"population.seed_trees: .*bad.bt:1:5: unknown leaf "
+        match=r"population.seed_trees entry .*bad.bt:1:5: unknown leaf "
         r"'get_kye': did you mean 'get_key'",
     ):
         run_toy(tmp_path, population__init="seeded", population__seed_trees=[str(tree)])
@@ -193,3 +193,67 @@ def test_nsga2_mode_writes_a_pareto_front_of_fitness_against_size(tmp_path):
     # along a Pareto front a bigger tree must be strictly fitter
     pairs = sorted(zip(sizes, fits, strict=True))
     assert all(f2 > f1 for (s1, f1), (s2, f2) in zip(pairs, pairs[1:], strict=False) if s2 > s1)
+
+
+def test_nsga2_runs_resume_like_the_run_left_alone(tmp_path):
+    whole = run_toy(tmp_path, "whole", generations=5, selection__mode="nsga2")
+    part = run_toy(tmp_path, "part", generations=2, selection__mode="nsga2")
+    Evolution.resume(part, progress=False).run(5)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "pareto.csv").read_text() == (whole / "pareto.csv").read_text()
+
+
+def test_rotating_seeds_remeasure_nsga2_parents_too(tmp_path):
+    fixed = run_toy(tmp_path, "fixed", generations=3, selection__mode="nsga2")
+    rotate = run_toy(
+        tmp_path, "rotate", generations=3, selection__mode="nsga2", evaluation__seed_policy="rotate"
+    )
+    size = 16
+    rows = runfolder.read_log(rotate)
+    # parents and offspring are all scored on the new seeds (duplicates are cache hits)
+    assert all(r["evaluations"] + r["cache_hits"] == 2 * size for r in rows[1:])
+    assert any(r["evaluations"] + r["cache_hits"] < 2 * size for r in runfolder.read_log(fixed)[1:])
+
+
+def test_a_seed_tree_over_the_limits_is_a_config_error(tmp_path):
+    with pytest.raises(ConfigError, match=r"seed_trees entry 'plan'.*max_size = 5"):
+        run_toy(tmp_path, population__init="seeded", variation__max_size=5)
+    bad = tmp_path / "cond_last.bt"
+    bad.write_text("(-> move at_goal)\n")
+    with pytest.raises(ConfigError, match="no Sequence ending in a condition"):
+        run_toy(tmp_path, population__init="seeded", population__seed_trees=[str(bad)])
+
+
+def test_keep_planned_recognises_a_wide_seed_tree_in_the_population(tmp_path):
+    wide = tmp_path / "wide.bt"
+    wide.write_text("(-> get_key open_door move move jump)\n")
+    d = run_toy(
+        tmp_path,
+        generations=3,
+        population__init="seeded",
+        population__seed_trees=[str(wide)],
+        population__keep_planned=True,
+    )
+    texts = [t for t, *_ in load_checkpoint(d)["population"]]
+    assert texts.count("(-> get_key open_door move (-> move jump))") >= 1
+
+
+def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_over(tmp_path):
+    whole = run_toy(tmp_path, "whole", generations=2)
+    cfg = toy_config(generations=2)
+    d = runfolder.new_run_dir(cfg, tmp_path / "early")  # config.toml, no checkpoint yet
+    Evolution.resume(d, progress=False).run()
+    assert log_without_time(d) == log_without_time(whole)
+
+
+@pytest.mark.parametrize("content", [b"", b"garbage", b"\x80\x04]\x94.", b"\x80\x04}\x94."])
+def test_a_damaged_checkpoint_is_reported_naming_the_file(tmp_path, content):
+    d = run_toy(tmp_path, generations=1)
+    (d / "checkpoint.pkl").write_bytes(content)
+    with pytest.raises(ValueError, match=r"checkpoint\.pkl"):
+        Evolution.resume(d, progress=False)
+
+
+def test_run_files_are_readable_by_others(tmp_path):
+    d = run_toy(tmp_path, generations=0)
+    assert (d / "log.csv").stat().st_mode & 0o044 == 0o044

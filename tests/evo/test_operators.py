@@ -82,3 +82,20 @@ def test_genome_round_trip_keeps_the_planned_tree_behaviour():
     back = to_tree(from_tree(wide, pset))
     assert back.children[:3] == wide.children[:3]
     assert back.children[3].children == wide.children[3:]
+
+
+def test_a_mutation_never_returns_its_parent_unchanged_when_it_reports_an_operator():
+    var = variation(5)
+    with deap_uses(var.rng):
+        for _ in range(40):
+            g = var.random_genome(2, 4)
+            child, name = var.mutate(g)
+            assert (name == "none") == (list(child) == list(g))
+
+
+def test_no_enabled_mutation_gives_a_copy():
+    var = variation(5, {"hoist": 0.0})
+    with deap_uses(var.rng):
+        g = var.random_genome(2, 3)
+        child, name = var.mutate(g)
+    assert name == "none" and list(child) == list(g)
