@@ -1156,6 +1156,14 @@ def targets(report: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
             "target": ">= 0.85 (wall clock)",
             "ok": row["efficiency"] >= 0.85,
         }
+        ind = g.get("independent")
+        if ind and ind["ceiling"] > 0:
+            v = row["efficiency"] / ind["ceiling"]
+            out[f"{env}_process_efficiency_vs_ceiling"] = {
+                "value": v,
+                "target": ">= 0.85 (wall clock / independent processes' ceiling)",
+                "ok": v >= 0.85,
+            }
         out[f"{env}_process_projected_efficiency"] = {
             "value": row["projected_efficiency"],
             "target": ">= 0.85 (CPU time, idle cores)",
