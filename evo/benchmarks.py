@@ -485,8 +485,10 @@ def _proc_peak_mb(pid: int) -> float:
                     return int(line.split()[1]) / 1024
     except OSError:
         pass
-    import psutil
-
+    try:
+        import psutil
+    except ImportError:
+        return float("nan")
     return psutil.Process(pid).memory_info().rss / (1024 * 1024)
 
 
@@ -502,19 +504,25 @@ def worker_peak_memory_mb(backend: Any) -> list[float]:
     raise ValueError(f"unknown backend {backend.name!r}")
 
 
+def _proc_cpu_s(pid: int) -> float:
+    """CPU seconds (user + system) process ``pid`` has used (psutil, else /proc)."""
+    try:
+        import psutil
+    except ImportError:
+        with open(f"/proc/{pid}/stat", encoding="ascii") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    t = psutil.Process(pid).cpu_times()
+    return t.user + t.system
+
+
 def _worker_cpu_s(backend: Any) -> list[float]:
     """CPU seconds (user + system) used so far by each worker of ``backend``, and by this
     process for serial."""
     if backend.name == "serial":
         return [time.process_time()]
     if backend.name == "process":
-        import psutil
-
-        out = []
-        for pid in backend._pool._processes:  # noqa: SLF001
-            t = psutil.Process(pid).cpu_times()
-            out.append(t.user + t.system)
-        return out
+        return [_proc_cpu_s(pid) for pid in backend._pool._processes]  # noqa: SLF001
     if backend.name == "dask":
         return list(backend._client.run(time.process_time).values())  # noqa: SLF001
     raise ValueError(f"unknown backend {backend.name!r}")
