@@ -3,26 +3,28 @@
   <BehaviorTree ID="MainTree">
     <ReactiveFallback>
       <ReactiveSequence>
-        <on_ground/>
+        <ReactiveFallback>
+          <obstacle_in_cell_18/>
+          <enemy_in_cell_7/>
+          <jump_right/>
+          <shoot/>
+        </ReactiveFallback>
         <shoot/>
       </ReactiveSequence>
+      <obstacle_in_cell_1/>
       <ReactiveSequence>
-        <ReactiveFallback>
-          <wall_ahead/>
-          <Inverter>
-            <obstacle_in_cell_18/>
-          </Inverter>
-        </ReactiveFallback>
+        <wall_ahead/>
         <jump_right/>
       </ReactiveSequence>
       <move_right/>
     </ReactiveFallback>
   </BehaviorTree>
   <TreeNodesModel>
+    <Condition ID="enemy_in_cell_7"/>
     <Action ID="jump_right"/>
     <Action ID="move_right"/>
+    <Condition ID="obstacle_in_cell_1"/>
     <Condition ID="obstacle_in_cell_18"/>
-    <Condition ID="on_ground"/>
     <Action ID="shoot"/>
     <Condition ID="wall_ahead"/>
   </TreeNodesModel>

@@ -2,15 +2,19 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
     <ReactiveSequence>
+      <free_path_to_charger_exists/>
       <ReactiveFallback>
-        <grasp_object/>
+        <place_object_at_goal/>
         <move_to_spare_object/>
       </ReactiveFallback>
-      <move_to_goal/>
-      <place_object_at_goal/>
+      <ReactiveSequence>
+        <grasp_object/>
+        <move_to_goal/>
+      </ReactiveSequence>
     </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>
+    <Condition ID="free_path_to_charger_exists"/>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
     <Action ID="move_to_spare_object"/>

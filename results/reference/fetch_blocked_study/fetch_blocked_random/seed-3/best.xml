@@ -3,23 +3,13 @@
   <BehaviorTree ID="MainTree">
     <ReactiveSequence>
       <move_to_spare_object/>
-      <ReactiveSequence>
-        <ReactiveSequence>
-          <grasp_object/>
-          <move_to_goal/>
-          <grasp_object/>
-        </ReactiveSequence>
-        <move_to_object/>
-        <grasp_object/>
-      </ReactiveSequence>
-      <place_object_at_goal/>
+      <grasp_object/>
+      <move_to_goal/>
     </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
-    <Action ID="move_to_object"/>
     <Action ID="move_to_spare_object"/>
-    <Action ID="place_object_at_goal"/>
   </TreeNodesModel>
 </root>

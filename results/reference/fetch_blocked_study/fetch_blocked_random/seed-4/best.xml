@@ -1,14 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <ReactiveSequence>
+    <ReactiveFallback>
+      <at_charger/>
+      <ReactiveSequence>
+        <grasp_object/>
+        <move_to_goal/>
+        <place_object_at_goal/>
+      </ReactiveSequence>
       <move_to_spare_object/>
-      <grasp_object/>
-      <move_to_goal/>
-      <place_object_at_goal/>
-    </ReactiveSequence>
+    </ReactiveFallback>
   </BehaviorTree>
   <TreeNodesModel>
+    <Condition ID="at_charger"/>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
     <Action ID="move_to_spare_object"/>

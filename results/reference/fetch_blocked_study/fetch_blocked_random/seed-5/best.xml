@@ -3,20 +3,15 @@
   <BehaviorTree ID="MainTree">
     <ReactiveFallback>
       <ReactiveSequence>
-        <ReactiveFallback>
-          <place_object_at_goal/>
-          <grasp_object/>
-        </ReactiveFallback>
+        <grasp_object/>
         <move_to_goal/>
       </ReactiveSequence>
       <move_to_spare_object/>
-      <grasp_object/>
     </ReactiveFallback>
   </BehaviorTree>
   <TreeNodesModel>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
     <Action ID="move_to_spare_object"/>
-    <Action ID="place_object_at_goal"/>
   </TreeNodesModel>
 </root>

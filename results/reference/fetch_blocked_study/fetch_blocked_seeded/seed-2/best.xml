@@ -1,26 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <ReactiveFallback>
-      <ReactiveFallback>
-        <place_object_at_goal/>
-        <ReactiveSequence>
-          <robot_near_object/>
-          <move_to_goal/>
-          <move_to_safe_area/>
-          <move_to_spare_object/>
-        </ReactiveSequence>
-      </ReactiveFallback>
-      <grasp_object/>
+    <ReactiveSequence>
       <move_to_spare_object/>
-    </ReactiveFallback>
+      <grasp_object/>
+      <move_to_goal/>
+      <place_object_at_goal/>
+    </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
-    <Action ID="move_to_safe_area"/>
     <Action ID="move_to_spare_object"/>
     <Action ID="place_object_at_goal"/>
-    <Condition ID="robot_near_object"/>
   </TreeNodesModel>
 </root>

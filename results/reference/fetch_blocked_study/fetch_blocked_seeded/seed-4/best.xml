@@ -2,10 +2,12 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
     <ReactiveSequence>
-      <move_to_spare_object/>
+      <ReactiveFallback>
+        <place_object_at_goal/>
+        <move_to_spare_object/>
+      </ReactiveFallback>
       <grasp_object/>
       <move_to_goal/>
-      <place_object_at_goal/>
     </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>
