@@ -2,7 +2,8 @@
 
 ``results/<name>/`` holds ``config.toml`` (the resolved config), ``log.csv`` (one row per
 generation), ``best.bt`` / ``best.json`` / ``best.xml`` (the best tree as text, JSON and
-BehaviorTree.CPP v4 XML), ``hall_of_fame.csv``, ``pareto.csv`` (two-objective mode),
+BehaviorTree.CPP v4 XML), ``best_simplified.bt`` (the same behaviour, simplified),
+``hall_of_fame.csv``, ``pareto.csv`` (two-objective mode),
 ``checkpoint.pkl`` and, when an evaluation failed, ``failed_tree.bt`` with ``failure.txt``.
 Every file is replaced atomically.
 """
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from evobt.bt.formats import dump
+from evobt.bt.simplify import simplify
 from evobt.bt.text import to_text
 from evobt.evo.checkpoint import write_atomic
 from evobt.evo.config import ConfigError, resolve, to_toml
@@ -90,6 +92,8 @@ def _tree_formats(tree: Node, evo: Evolution) -> dict[str, str]:
     out = {"best.bt": to_text(tree, indent=2) + "\n"}
     out["best.json"] = dump(tree, "json", evo.vocabulary)
     out["best.xml"] = dump(tree, "xml", evo.vocabulary)
+    # the same behaviour, easier to read: GP's nested Seq2/Fb2 flattened, dead branches gone
+    out["best_simplified.bt"] = to_text(simplify(tree, evo.vocabulary), indent=2) + "\n"
     return out
 
 

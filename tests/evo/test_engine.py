@@ -6,7 +6,7 @@ import sys
 import time
 
 import pytest
-from evobt.bt import parse
+from evobt.bt import parse, size
 from evobt.evo import runfolder
 from evobt.evo.checkpoint import load_checkpoint
 from evobt.evo.config import ConfigError
@@ -22,7 +22,9 @@ def test_run_folder_holds_config_log_best_tree_hall_of_fame_and_checkpoint(tmp_p
         assert (d / name).is_file(), name
     rows = runfolder.read_log(d)
     assert [r["generation"] for r in rows] == [0, 1, 2, 3, 4]
-    parse((d / "best.bt").read_text())  # the best tree is readable text
+    best = parse((d / "best.bt").read_text())  # the best tree is readable text
+    simpler = parse((d / "best_simplified.bt").read_text())
+    assert size(simpler) <= size(best)
     assert not math.isnan(rows[-1]["heldout_best"])
 
 
