@@ -138,8 +138,8 @@ def _finish(evo: Any, generations: int | None) -> int:
         return 130
     best = evo.run_dir / "best.bt"
     print(
-        f"evobt: done. Results in {evo.run_dir}/ (log.csv, best.bt, best.json, best.xml, "
-        f"hall_of_fame.csv, checkpoint.pkl)",
+        f"evobt: done. Results in {evo.run_dir}/ (log.csv, best.bt, best_simplified.bt, best.json, "
+        f"best.xml, hall_of_fame.csv, checkpoint.pkl)",
         file=sys.stderr,
     )
     print(best.read_text(encoding="utf-8").strip())
