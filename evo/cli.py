@@ -117,7 +117,13 @@ def cmd_resume(args: argparse.Namespace) -> int:
         evo.cfg["evaluation"]["backend"] = args.backend
     if args.dask_address:
         evo.cfg["evaluation"]["dask_address"] = args.dask_address
-    print(f"evobt: resuming {run_dir} after generation {evo.generation}", file=sys.stderr)
+    if evo.generation < 0:
+        print(
+            f"evobt: {run_dir} has no checkpoint yet: starting it from generation 0",
+            file=sys.stderr,
+        )
+    else:
+        print(f"evobt: resuming {run_dir} after generation {evo.generation}", file=sys.stderr)
     return _finish(evo, args.generations)
 
 
@@ -299,7 +305,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--backend", choices=["serial", "process", "dask"])
     r.add_argument("--dask-address", help="dask scheduler, e.g. tcp://host:8786")
     r.add_argument("--generations", type=int, help="generations after the initial one")
-    r.add_argument("--out", help="run folder (must not exist); default results/<name>")
+    r.add_argument("--out", help="run folder (new or empty); default results/<name>")
     r.add_argument("--results", default="results", help="folder for run folders")
     r.add_argument("-q", "--quiet", action="store_true", help="no per-generation lines")
     r.set_defaults(func=cmd_run)
