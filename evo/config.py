@@ -63,6 +63,7 @@ MUTATION_OPERATORS = (
     "delete_child",
     "sibling_swap",
     "hoist",
+    "plan_guard",
 )
 
 SCHEMA: dict[str, Any] = {

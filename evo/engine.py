@@ -43,7 +43,7 @@ from evobt.evo.evaluation import (
 from evobt.evo.genome import make_pset, to_tree
 from evobt.evo.operators import Limits, Variation, genome_ok
 from evobt.evo.rng import deap_uses
-from evobt.evo.seeding import seed_tree
+from evobt.evo.seeding import plan_guards, seed_tree
 
 LOG_FIELDS = (
     "generation",
@@ -104,6 +104,7 @@ class Evolution:
             self.cls,
             var_cfg["mutation_weights"],
             self.rng,
+            guards=plan_guards(self.env, cfg["population"]["plan_max_depth"], self.limits),
         )
         self._own_backend = backend is None
         self.backend = backend

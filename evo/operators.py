@@ -7,7 +7,10 @@ children), ``mutInsert`` (``wrap``: a new composite above a node, keeping the no
 children and filling the others with random leaves) and ``genHalfAndHalf`` (ramped
 half-and-half initialisation).
 
-Written here because DEAP lacks them and BTs need them: ``sibling_swap`` (order is what a BT
+Written here because DEAP lacks them and BTs need them: ``plan_guard`` (put the
+backward-chained tree of one condition in front of a subtree, the lecture's safety and
+power-supply pattern: GP cannot build such a guard one node at a time when its parts alone
+score worse), ``sibling_swap`` (order is what a BT
 means: swapping two children changes priorities without changing content), ``insert_child`` and
 ``delete_child`` (change a composite's arity, which fixed-arity DEAP primitives cannot), and
 ``hoist`` (replace a subtree by one of its own subtrees: fights bloat).
@@ -24,6 +27,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+from collections.abc import Sequence as Seq
 from dataclasses import dataclass
 from functools import partial
 
@@ -84,8 +88,10 @@ class Variation:
         individual_cls: type,
         mutation_weights: dict[str, float],
         rng: random.Random,
+        guards: Seq[Node] = (),
     ) -> None:
         self.rng = rng
+        self.guards = tuple(guards)
         self.pset = pset
         self.vocabulary = vocabulary
         self.limits = limits
@@ -99,6 +105,7 @@ class Variation:
             "delete_child": self._tree_op(partial(_delete_child, rng=rng)),
             "sibling_swap": self._tree_op(partial(_sibling_swap, rng=rng)),
             "hoist": self._tree_op(partial(_hoist, rng=rng)),
+            "plan_guard": self._tree_op(self._plan_guard),
         }
         unknown = set(mutation_weights) - set(ops)
         if unknown:
@@ -172,6 +179,23 @@ class Variation:
             return self.cls(from_tree(new, self.pset))
 
         return apply
+
+    def _plan_guard(self, tree: Node) -> Node | None:
+        """Put a planned guard in front of a random subtree S: ``(-> G S)``, or G as the first
+        child when S is a Sequence with room. G is the backward-chained tree of one condition,
+        e.g. ``(? battery_above_20 (-> ... recharge_battery))``: the lecture's "Guarantee
+        Power Supply" pattern, which subtree GP cannot reach one node at a time."""
+        if not self.guards:
+            return None
+        guard = self.rng.choice(self.guards)
+        nodes = subtrees(tree)
+        i = self.rng.randrange(len(nodes))
+        target = nodes[i]
+        if isinstance(target, Sequence) and len(target.children) < MAX_ARITY:
+            new: Node = Sequence((guard, *target.children))
+        else:
+            new = Sequence((guard, target))
+        return replace_at(tree, i, new)
 
     def _insert_child(self, tree: Node) -> Node | None:
         spots = [

@@ -3,8 +3,9 @@ and trees of your own (e.g. a hand-written controller to improve on)."""
 
 from __future__ import annotations
 
-from evobt.bt.nodes import Node
+from evobt.bt.nodes import Node, depth, size
 from evobt.envs.base import BTEnv
+from evobt.evo.operators import Limits
 
 
 def planned_tree(env: BTEnv, max_depth: int) -> Node:
@@ -29,3 +30,25 @@ def seed_tree(env: BTEnv, spec: str, plan_max_depth: int) -> Node:
     if spec == PLAN:
         return planned_tree(env, plan_max_depth)
     return load(spec, env.vocabulary())
+
+
+def plan_guards(env: BTEnv, plan_max_depth: int, limits: Limits) -> list[Node]:
+    """The backward-chained tree of every condition some action achieves, in vocabulary order,
+    for the ``plan_guard`` mutation; conditions whose plan has a conflict or breaks the limits
+    are left out."""
+    from evobt.bt import planning
+
+    models = env.action_models()
+    achievable = {c for a in models for c in a.post}
+    vocab = env.vocabulary()
+    guards: list[Node] = []
+    for cond in vocab.conditions:
+        if cond not in achievable:
+            continue
+        try:
+            tree = planning.plan(cond, models, max_depth=plan_max_depth, conditions=vocab)
+        except planning.PlanningError:
+            continue
+        if size(tree) < limits.max_size and depth(tree) < limits.max_depth:
+            guards.append(tree)
+    return guards

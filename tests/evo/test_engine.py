@@ -6,7 +6,7 @@ import sys
 import time
 
 import pytest
-from evobt.bt import parse, size
+from evobt.bt import parse, size, to_text
 from evobt.evo import runfolder
 from evobt.evo.checkpoint import load_checkpoint
 from evobt.evo.config import ConfigError
@@ -259,3 +259,13 @@ def test_a_damaged_checkpoint_is_reported_naming_the_file(tmp_path, content):
 def test_run_files_are_readable_by_others(tmp_path):
     d = run_toy(tmp_path, generations=0)
     assert (d / "log.csv").stat().st_mode & 0o044 == 0o044
+
+
+def test_the_engine_offers_the_planned_tree_of_each_achievable_condition_as_a_guard(tmp_path):
+    evo = Evolution(toy_config(), tmp_path / "g")
+    texts = [to_text(g) for g in evo.var.guards]
+    assert texts == [
+        "(? at_goal (-> (? door_open (-> (? has_key get_key) open_door)) move))",
+        "(? has_key get_key)",
+        "(? door_open (-> (? has_key get_key) open_door))",
+    ]

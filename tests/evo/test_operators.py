@@ -1,7 +1,7 @@
 import random
 
 from deap import creator
-from evobt.bt import Vocabulary, parse, size, to_text
+from evobt.bt import Sequence, Vocabulary, parse, size, subtrees, to_text
 from evobt.bt import depth as tree_depth
 from evobt.evo.config import MUTATION_OPERATORS
 from evobt.evo.genome import from_tree, make_pset, to_tree
@@ -95,6 +95,37 @@ def test_a_mutation_never_returns_its_parent_unchanged_when_it_reports_an_operat
 
 def test_no_enabled_mutation_gives_a_copy():
     var = variation(5, {"hoist": 0.0})
+    with deap_uses(var.rng):
+        g = var.random_genome(2, 3)
+        child, name = var.mutate(g)
+    assert name == "none" and list(child) == list(g)
+
+
+def test_plan_guard_puts_a_planned_condition_tree_in_front_of_a_subtree():
+    guard = parse("(? c1 (-> c2 a1))")
+    var = Variation(
+        make_pset(VOCAB),
+        VOCAB,
+        LIMITS,
+        creator.EvobtIndividual,
+        {"plan_guard": 1.0},
+        random.Random(3),
+        guards=[guard],
+    )
+    tree = parse("(? (-> c3 a2) a3)")
+    with deap_uses(var.rng):
+        child, name = var.mutate(from_tree(tree, var.pset, creator.EvobtIndividual))
+    assert name == "plan_guard"
+    child_tree = to_tree(child)
+    # the guard now stands first in a Sequence, in front of what was there
+    sequences = [n for n in subtrees(child_tree) if isinstance(n, Sequence)]
+    assert any(s.children[0] == guard for s in sequences)
+    # inserted into the existing Sequence (+guard) or wrapping a subtree (+guard +1 node)
+    assert size(child_tree) - size(tree) in (size(guard), size(guard) + 1)
+
+
+def test_plan_guard_without_action_models_leaves_the_tree_alone():
+    var = variation(2, {"plan_guard": 1.0})
     with deap_uses(var.rng):
         g = var.random_genome(2, 3)
         child, name = var.mutate(g)
