@@ -2,15 +2,13 @@
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
     <ReactiveSequence>
-      <free_path_to_charger_exists/>
       <ReactiveFallback>
         <place_object_at_goal/>
-        <move_to_spare_object/>
+        <free_path_to_charger_exists/>
       </ReactiveFallback>
-      <ReactiveSequence>
-        <grasp_object/>
-        <move_to_goal/>
-      </ReactiveSequence>
+      <move_to_spare_object/>
+      <grasp_object/>
+      <move_to_goal/>
     </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>

@@ -1,18 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <ReactiveFallback>
-      <at_charger/>
-      <ReactiveSequence>
-        <grasp_object/>
-        <move_to_goal/>
+    <ReactiveSequence>
+      <ReactiveFallback>
         <place_object_at_goal/>
-      </ReactiveSequence>
-      <move_to_spare_object/>
-    </ReactiveFallback>
+        <move_to_spare_object/>
+      </ReactiveFallback>
+      <grasp_object/>
+      <move_to_goal/>
+    </ReactiveSequence>
   </BehaviorTree>
   <TreeNodesModel>
-    <Condition ID="at_charger"/>
     <Action ID="grasp_object"/>
     <Action ID="move_to_goal"/>
     <Action ID="move_to_spare_object"/>

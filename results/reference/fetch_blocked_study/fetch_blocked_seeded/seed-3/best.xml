@@ -1,15 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <ReactiveSequence>
-      <move_to_spare_object/>
-      <grasp_object/>
-      <grasp_object/>
-      <ReactiveFallback>
-        <place_object_at_goal/>
+    <ReactiveFallback>
+      <Inverter>
+        <move_to_spare_object/>
+      </Inverter>
+      <ReactiveSequence>
+        <grasp_object/>
         <move_to_goal/>
-      </ReactiveFallback>
-    </ReactiveSequence>
+        <place_object_at_goal/>
+      </ReactiveSequence>
+    </ReactiveFallback>
   </BehaviorTree>
   <TreeNodesModel>
     <Action ID="grasp_object"/>

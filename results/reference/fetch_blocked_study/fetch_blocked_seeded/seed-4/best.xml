@@ -1,14 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
   <BehaviorTree ID="MainTree">
-    <ReactiveSequence>
-      <ReactiveFallback>
-        <place_object_at_goal/>
+    <Inverter>
+      <ReactiveSequence>
+        <ReactiveSequence>
+          <move_to_spare_object/>
+          <grasp_object/>
+        </ReactiveSequence>
+        <move_to_goal/>
         <move_to_spare_object/>
-      </ReactiveFallback>
-      <grasp_object/>
-      <move_to_goal/>
-    </ReactiveSequence>
+        <place_object_at_goal/>
+      </ReactiveSequence>
+    </Inverter>
   </BehaviorTree>
   <TreeNodesModel>
     <Action ID="grasp_object"/>
