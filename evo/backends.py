@@ -93,10 +93,11 @@ class DaskBackend(SerialBackend):
     def __init__(self, address: str = "", workers: int = 0) -> None:
         try:
             from distributed import Client, LocalCluster
-        except ImportError as e:  # pragma: no cover - depends on the install
-            raise RuntimeError(
-                "the dask backend needs dask distributed: pip install 'evobt[distributed]'"
-            ) from e
+        except ImportError:  # pragma: no cover - depends on the install
+            raise ImportError(
+                "the dask backend needs dask distributed: pip install -e '.[distributed]' "
+                "(or use --backend process)"
+            ) from None
         self._cluster = None
         if address:
             self._client = Client(address)

@@ -384,7 +384,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as e:
         print(f"evobt: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except OSError as e:  # unreadable files, unreachable dask schedulers
+    except (OSError, ImportError) as e:  # unreadable files, dask unreachable or not installed
         print(f"evobt: error: {e}", file=sys.stderr)
         return EXIT_FAILED
 
