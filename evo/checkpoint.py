@@ -18,6 +18,7 @@ for a file you trust; the next generation's checkpoint is written as JSON.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import math
@@ -75,6 +76,36 @@ def config_digest(cfg: Mapping[str, Any]) -> str:
         ev = fixed["evaluation"]
         fixed["evaluation"] = {k: v for k, v in ev.items() if k not in _FREE_KEYS}
     return hashlib.sha256(to_toml(fixed).encode("utf-8")).hexdigest()
+
+
+#: keys added to the config after checkpoints held its digest, oldest first, with the value
+#: every older run had (None: the whole table at its defaults): such a run's config.toml lacks
+#: the keys added after it was made, and so did its digest
+_LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
+    (("variation", "guard_search"), 0),
+    (("learner",), None),
+)
+
+
+def config_digests(cfg: Mapping[str, Any]) -> set[str]:
+    """The digests a checkpoint of ``cfg`` may hold: :func:`config_digest` now, and those an
+    older evobt made, without the keys of :data:`_LATER_KEYS` added after it (each at its old
+    value; a key at another value cannot be from an older run)."""
+    from evobt.evo.config import defaults
+
+    out = {config_digest(cfg)}
+    older = copy.deepcopy(dict(cfg))
+    for path, old in reversed(_LATER_KEYS):
+        *parents, last = path
+        table = older
+        for p in parents:
+            table = table.get(p, {})
+        value = defaults()[last] if old is None else old
+        if table.get(last, value) != value:
+            break
+        table.pop(last, None)
+        out.add(config_digest(older))
+    return out
 
 
 def has_checkpoint(run_dir: Path) -> bool:

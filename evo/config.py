@@ -91,6 +91,46 @@ SCHEMA: dict[str, Any] = {
             "for your own BTEnv",
         ),
     },
+    "learner": {
+        "kind": Key(
+            str,
+            "gp",
+            "'gp' (genetic programming) or 'greedy' (greedy growth of a decision list)",
+            choices=("gp", "greedy"),
+        ),
+        "beam": Key(
+            int,
+            3,
+            "an integer from 1 to 1000 (greedy: trees kept per step)",
+            minimum=1,
+            maximum=1000,
+        ),
+        "max_rules": Key(
+            int,
+            6,
+            "an integer from 1 to 100 (greedy: rules in front of the default)",
+            minimum=1,
+            maximum=100,
+        ),
+        "max_conditions": Key(
+            int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
+        ),
+        "screen_episodes": Key(
+            int,
+            0,
+            "an integer from 0 to 10000 (greedy: every neighbour is first scored on this many "
+            "of the step's training episodes, and only the best screen_keep on all; 0: off)",
+            minimum=0,
+            maximum=10_000,
+        ),
+        "screen_keep": Key(
+            int,
+            50,
+            "an integer from 1 to 100000 (greedy: neighbours scored on all training episodes)",
+            minimum=1,
+            maximum=100_000,
+        ),
+    },
     "population": {
         "size": Key(int, 40, "an integer from 4 to 100000", minimum=4, maximum=100_000),
         "init": Key(
@@ -129,7 +169,12 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=1000,
         ),
-        "seed_policy": Key(str, "fixed", "'fixed' or 'rotate'", choices=("fixed", "rotate")),
+        "seed_policy": Key(
+            str,
+            "fixed",
+            "'fixed', 'rotate' or 'by_seed'",
+            choices=("fixed", "rotate", "by_seed"),
+        ),
         "backend": _choice("process", BACKENDS),
         "workers": Key(int, 0, "an integer from 0 to 1024 (0: all cores)", minimum=0, maximum=1024),
         "dask_address": Key(str, "", "a scheduler address like tcp://host:8786, or empty"),
@@ -315,6 +360,16 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: variation.mutation_weights are all 0 but variation.mutation_prob > 0"
         )
     ev = cfg["evaluation"]
+    learner = cfg["learner"]
+    if learner["kind"] == "greedy" and sel["mode"] == "nsga2":
+        raise ConfigError(
+            f"{source}: learner.kind = 'greedy' works with selection.mode = 'single' only"
+        )
+    if learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
+        raise ConfigError(
+            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
+            f"than evaluation.train_episodes = {ev['train_episodes']} (or 0: off)"
+        )
     if ev["dask_address"] and ev["backend"] != "dask":
         raise ConfigError(
             f"{source}: evaluation.dask_address is set but evaluation.backend = "

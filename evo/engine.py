@@ -27,7 +27,7 @@ from evobt.bt.nodes import Node, size
 from evobt.bt.text import parse, to_text
 from evobt.envs.base import BTEnv
 from evobt.evo.backends import Backend, make_backend
-from evobt.evo.checkpoint import CHECKPOINT, CheckpointError, config_digest
+from evobt.evo.checkpoint import CHECKPOINT, CheckpointError, config_digest, config_digests
 from evobt.evo.config import ConfigError, env_options, typed
 from evobt.evo.evaluation import (
     EnvSpec,
@@ -38,6 +38,7 @@ from evobt.evo.evaluation import (
     result_to_plain,
 )
 from evobt.evo.genome import make_pset, to_tree
+from evobt.evo.greedy import neighbours
 from evobt.evo.guard_search import guard_neighbours
 from evobt.evo.inputs import make_env
 from evobt.evo.operators import Limits, Variation, genome_ok
@@ -239,7 +240,7 @@ class Evolution:
         state = folder.load_checkpoint(allow_pickle=allow_pickle)
         path = Path(run_dir) / CHECKPOINT
         digest = state.get("config_sha256")
-        if digest is not None and digest != config_digest(cfg):
+        if digest is not None and digest not in config_digests(cfg):
             raise CheckpointError(
                 f"{Path(run_dir) / 'config.toml'} was changed after the run started (it no "
                 f"longer matches {path}): put back the original, or start a new run"
@@ -255,12 +256,15 @@ class Evolution:
     # -- generations ------------------------------------------------------------------------
 
     def train_seeds(self, generation: int) -> list[int]:
-        """The training episode seeds of ``generation`` (the same every generation with
-        ``seed_policy = "fixed"``, new ones with ``"rotate"``)."""
+        """The training episode seeds of ``generation``: the same every generation with
+        ``seed_policy = "fixed"``, new ones with ``"rotate"``, and with ``"by_seed"`` the same
+        every generation, a block of its own for each run seed (modulo the env's seed range)."""
         k = self.conf.evaluation.train_episodes
-        if self.conf.evaluation.seed_policy == "fixed":
+        policy = self.conf.evaluation.seed_policy
+        if policy == "fixed":
             return self.env.seeds("train", k)
-        return self.env.seeds("train", k * (generation + 1))[k * generation :]
+        block = generation if policy == "rotate" else self.conf.seed % (self.env.seed_range // k)
+        return self.env.seeds("train", k * (block + 1))[k * block :]
 
     def initial_population(self) -> list[Any]:
         """Generation 0, bred but not evaluated: the seed trees and their mutants (``init =
@@ -301,6 +305,9 @@ class Evolution:
         self._record(evals, hits, time.perf_counter() - start)
 
     def _next_generation(self) -> None:
+        if self.conf.learner.kind == "greedy":
+            self._greedy_step()
+            return
         start = time.perf_counter()
         g = self.generation + 1
         n = self.conf.population.size
@@ -332,6 +339,68 @@ class Evolution:
         self.population = nxt
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start)
+
+    def _greedy_step(self) -> None:
+        """One step of the greedy learner (:mod:`evobt.evo.greedy`): every neighbour of the
+        ``beam`` best trees, optionally screened on the first ``screen_episodes`` training
+        episodes; the next population is the beam and the neighbours scored on all of them."""
+        start = time.perf_counter()
+        g = self.generation + 1
+        lc = self.conf.learner
+        parents = []
+        for ind in tools.selBest(self.population, len(self.population)):
+            if not any(_same_tree(ind, p) for p in parents):
+                parents.append(ind)
+            if len(parents) == lc.beam:
+                break
+        beam = []
+        for p in parents:
+            c = self.cls(p)
+            c.fitness.values, c.cases, c.task_fitness = p.fitness.values, p.cases, p.task_fitness
+            beam.append(c)
+        seen = {to_text(to_tree(p)) for p in beam}
+        candidates = []
+        for p in beam:
+            for tree in neighbours(
+                to_tree(p),
+                self.vocabulary,
+                max_rules=lc.max_rules,
+                max_conditions=lc.max_conditions,
+                inverter=self.var.inverter,
+            ):
+                text = to_text(tree)
+                if text in seen:
+                    continue
+                seen.add(text)
+                genome = self.cls(self.var.genome(tree))
+                if genome_ok(genome, self.vocabulary, self.limits):
+                    candidates.append(genome)
+        seeds = self.train_seeds(g)
+        evals = hits = episodes = 0
+        if lc.screen_episodes and len(candidates) > lc.screen_keep:
+            screen = seeds[: lc.screen_episodes]
+            trees = [to_tree(c) for c in candidates]
+            with progress_bar(len(trees), f"screen {g}", self.progress, None) as bar:
+                results, evals, hits = evaluate_trees(
+                    trees, screen, self.env_spec, self.backend, self.cache, bar.update
+                )
+            self.total_evaluations += evals
+            episodes += evals * len(screen)
+            cost = self.conf.selection.parsimony
+            score = [r.fitness - cost * len(c) for r, c in zip(results, candidates, strict=True)]
+            # sorted is stable: ties keep the neighbours' order
+            order = sorted(range(len(candidates)), key=lambda i: -score[i])
+            candidates = [candidates[i] for i in sorted(order[: lc.screen_keep])]
+        nxt = beam + candidates
+        if self.conf.evaluation.seed_policy == "rotate":
+            for ind in beam:  # new seeds: the beam is measured again, on the same footing
+                del ind.fitness.values
+        e2, h2 = self._evaluate(nxt, g)
+        evals, hits = evals + e2, hits + h2
+        episodes += e2 * len(seeds)
+        self.population = nxt
+        self.generation = g
+        self._record(evals, hits, time.perf_counter() - start, episodes=episodes)
 
     def _guard_search(self, population: list[Any], generation: int) -> tuple[int, int]:
         """:mod:`evobt.evo.guard_search` on the best tree: its best guard neighbour replaces
@@ -427,7 +496,7 @@ class Evolution:
             return max(self.population, key=lambda i: (i.fitness.values[0], -len(i)))
         return tools.selBest(self.population, 1)[0]
 
-    def _record(self, evals: int, hits: int, seconds: float) -> None:
+    def _record(self, evals: int, hits: int, seconds: float, episodes: int | None = None) -> None:
         self.hof.update(self.population)
         if self.pareto is not None:
             self.pareto.update(self.population)
@@ -435,8 +504,8 @@ class Evolution:
         best_tree = to_tree(best)
         heldout = self._heldout(best_tree)
         champion_row: dict[str, float] = {}
-        k = self.conf.evaluation.train_episodes
-        episodes = evals * k
+        if episodes is None:
+            episodes = evals * self.conf.evaluation.train_episodes
         if self.validation_seeds:
             v_evals, v_hits = self._update_champion()
             evals, hits = evals + v_evals, hits + v_hits

@@ -1,0 +1,206 @@
+"""learner.kind = "greedy": the decision-list neighbourhood and the engine's greedy steps."""
+
+import pytest
+from evobt.bt import Fallback, Inverter, Leaf, Sequence, Vocabulary, parse, to_text
+from evobt.evo import runfolder
+from evobt.evo.checkpoint import load_checkpoint
+from evobt.evo.config import ConfigError
+from evobt.evo.engine import Evolution
+from evobt.evo.genome import make_pset, to_tree
+from evobt.evo.greedy import join, neighbours, rule_parts, split
+from evobt.evo.operators import is_valid
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from .helpers import log_without_time, run_toy, toy_config
+
+VOCAB = Vocabulary(["c1", "c2", "c3"], ["a1", "a2"])
+
+
+def texts(trees):
+    return [to_text(t) for t in trees]
+
+
+def test_the_neighbours_of_an_action_are_every_one_rule_list_and_the_other_actions():
+    got = texts(neighbours(Leaf("a1"), VOCAB, max_rules=3, max_conditions=3))
+    rules = [
+        to_text(Fallback((Sequence((lit, Leaf(a))), Leaf("a1"))))
+        for c in VOCAB.conditions
+        for lit in (Leaf(c), Inverter(Leaf(c)))
+        for a in VOCAB.actions
+    ]
+    assert got == [*rules, "a2"]
+
+
+def test_a_rule_gains_or_loses_a_literal_changes_its_action_or_goes():
+    tree = parse("(? (-> c1 (not c2) a1) a2)")
+    got = set(texts(neighbours(tree, VOCAB, max_rules=1, max_conditions=3)))
+    assert "(? (-> c1 (not c2) c3 a1) a2)" in got  # one more literal
+    assert "(? (-> c1 (not c2) (not c3) a1) a2)" in got
+    assert "(? (-> (not c2) a1) a2)" in got and "(? (-> c1 a1) a2)" in got  # one dropped
+    assert "(? (-> c1 (not c2) a2) a2)" in got  # another action
+    assert "a2" in got  # the rule removed
+    assert "(? (-> c1 (not c2) a1) a1)" in got  # another default
+    assert not any(t.startswith("(? (-> c3") for t in got)  # max_rules = 1: no new rule
+    assert to_text(tree) not in got
+
+
+def test_the_limits_and_the_inverter_switch_bound_the_neighbourhood():
+    tree = parse("(? (-> c1 c2 a1) a2)")
+    got = texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=2, inverter=False))
+    assert not any("not" in t for t in got)
+    assert not any("(-> c1 c2 c3" in t for t in got)  # two literals already
+    assert "(? (-> c3 a1) (-> c1 c2 a1) a2)" in got  # a new rule in front
+
+
+def test_nested_fallbacks_read_as_one_decision_list_as_genomes_nest_them():
+    rules = tuple(Sequence((Leaf(c), Leaf("a1"))) for c in ("c1", "c2", "c3")) * 2
+    tree = join(rules, Leaf("a2"))
+    from deap import creator
+    from evobt.evo.genome import from_tree
+
+    nested = to_tree(from_tree(tree, make_pset(VOCAB), creator.EvobtIndividual))
+    assert nested != tree  # the genome nests a Fallback of seven children
+    assert split(nested) == (rules, Leaf("a2"))
+
+
+def test_a_rule_of_another_shape_is_kept_and_only_ever_removed():
+    tree = parse("(? (-> (? c1 c2) a1) a2)")
+    assert rule_parts(split(tree)[0][0], VOCAB) is None
+    got = texts(neighbours(tree, VOCAB, max_rules=1, max_conditions=3))
+    assert all("(? c1 c2)" in t for t in got if t not in ("a1", "a2"))
+    assert "a2" in got
+
+
+literal = st.builds(
+    lambda c, neg: Inverter(Leaf(c)) if neg else Leaf(c),
+    st.sampled_from(VOCAB.conditions),
+    st.booleans(),
+)
+rule = st.builds(
+    lambda lits, a: Sequence((*lits, Leaf(a))) if lits else Leaf(a),
+    st.lists(literal, max_size=3, unique_by=lambda n: to_text(n).replace("(not ", "")),
+    st.sampled_from(VOCAB.actions),
+)
+decision_list = st.builds(
+    lambda rules, d: join(tuple(rules), Leaf(d)),
+    st.lists(rule, max_size=4),
+    st.sampled_from(VOCAB.actions),
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(decision_list)
+def test_every_neighbour_is_a_valid_tree_one_edit_away_and_listed_once(tree):
+    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3)
+    assert len(set(texts(got))) == len(got)
+    assert to_text(tree) not in texts(got)
+    rules, _default = split(tree)
+    for t in got:
+        assert is_valid(t, VOCAB)
+        assert abs(len(split(t)[0]) - len(rules)) <= 1
+
+
+# -- the engine -----------------------------------------------------------------------------
+
+
+def greedy(**over):
+    return {"learner__kind": "greedy", "learner__beam": 2, **over}
+
+
+def test_a_greedy_run_never_loses_its_best_and_keeps_the_beam(tmp_path):
+    cfg = toy_config(**greedy(evaluation__seed_policy="by_seed"), population__size=4, seed=1)
+    evo = Evolution(cfg, None, progress=False)
+    evo.run(0)
+    best = [evo.best().fitness.values[0]]
+    for g in (1, 2, 3):
+        ranked = sorted(evo.population, key=lambda i: -i.fitness.values[0])
+        top = {to_text(to_tree(i)) for i in ranked[:2]}
+        evo.run(g)
+        now = {to_text(to_tree(i)) for i in evo.population}
+        assert top <= now  # the beam of the last step is in this one
+        best.append(evo.best().fitness.values[0])
+    assert best == sorted(best)
+    assert best[-1] > best[0]
+
+
+def test_greedy_runs_are_the_same_on_every_backend_and_resume_like_left_alone(tmp_path):
+    over = greedy(evaluation__seed_policy="by_seed", population__size=4, seed=1)
+    serial = run_toy(tmp_path, "serial", **over)
+    process = run_toy(
+        tmp_path, "process", **over, evaluation__backend="process", evaluation__workers=2
+    )
+    assert log_without_time(serial) == log_without_time(process)
+    part = run_toy(tmp_path, "part", generations=1, **over)
+    assert load_checkpoint(part)["generation"] == 1
+    Evolution.resume(part, progress=False).run()
+    assert log_without_time(part) == log_without_time(serial)
+    assert (part / "best.bt").read_text() == (serial / "best.bt").read_text()
+
+
+def test_screening_scores_every_neighbour_on_a_few_episodes_and_the_best_on_all(tmp_path):
+    cfg = toy_config(
+        **greedy(learner__screen_episodes=1, learner__screen_keep=5),
+        evaluation__train_episodes=3,
+    )
+    evo = Evolution(cfg, None, progress=False)
+    evo.run(0)
+    n_neigh = len(
+        {
+            to_text(t)
+            for i in sorted(evo.population, key=lambda i: -i.fitness.values[0])[:2]
+            for t in neighbours(to_tree(i), evo.vocabulary, max_rules=6, max_conditions=3)
+        }
+    )
+    evo.run(1)
+    assert len(evo.population) == 2 + 5
+    row = evo.logbook[-1]
+    # every neighbour once on one episode, the five kept on three (none repeat a cached one)
+    assert row["episodes"] == pytest.approx(n_neigh * 1 + 5 * 3, abs=2 * 3)
+
+
+def test_by_seed_gives_each_run_seed_its_own_fixed_training_levels():
+    a = Evolution(toy_config(evaluation__seed_policy="by_seed"), None, progress=False)
+    b = Evolution(toy_config(evaluation__seed_policy="by_seed", seed=4), None, progress=False)
+    assert a.train_seeds(0) == a.train_seeds(5)
+    assert set(a.train_seeds(0)).isdisjoint(b.train_seeds(0))
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        ({"learner__kind": "greedy2"}, r"learner.kind.*'gp' .*or 'greedy'"),
+        ({"learner__beam": 0}, r"learner.beam.*from 1 to 1000"),
+        (
+            {"learner__kind": "greedy", "learner__screen_episodes": 2},
+            r"learner.screen_episodes = 2 must be smaller than evaluation.train_episodes = 2",
+        ),
+        (
+            {"learner__kind": "greedy", "selection__mode": "nsga2"},
+            r"learner.kind = 'greedy' works with selection.mode = 'single' only",
+        ),
+        ({"evaluation__seed_policy": "per_run"}, r"'fixed', 'rotate' or 'by_seed'"),
+    ],
+)
+def test_bad_learner_options_name_the_key_and_what_would_be_right(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**over)
+
+
+def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
+    import tomllib
+
+    from evobt.evo.checkpoint import config_digest, save_checkpoint
+    from evobt.evo.config import to_toml
+
+    whole = run_toy(tmp_path, "whole", generations=3)
+    part = run_toy(tmp_path, "part", generations=1)
+    older = tomllib.loads((part / "config.toml").read_text())
+    del older["learner"]  # what an older evobt wrote, and digested
+    (part / "config.toml").write_text(to_toml(older))
+    state = load_checkpoint(part)
+    state["config_sha256"] = config_digest(older)
+    save_checkpoint(part, state)
+    Evolution.resume(part, progress=False).run(3)
+    assert log_without_time(part) == log_without_time(whole)
+    assert runfolder.read_log(part)[-1]["generation"] == 3
