@@ -115,6 +115,12 @@ SCHEMA: dict[str, Any] = {
         "max_conditions": Key(
             int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
         ),
+        "restarts": Key(
+            bool,
+            False,
+            "true or false (greedy: a step that finds nothing new starts a new climb from a "
+            "new first population; needs seed_policy 'fixed' or 'by_seed')",
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -364,6 +370,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
     if learner["kind"] == "greedy" and sel["mode"] == "nsga2":
         raise ConfigError(
             f"{source}: learner.kind = 'greedy' works with selection.mode = 'single' only"
+        )
+    if learner["kind"] == "greedy" and learner["restarts"] and ev["seed_policy"] == "rotate":
+        raise ConfigError(
+            f"{source}: learner.restarts = true needs evaluation.seed_policy = 'fixed' or "
+            "'by_seed' (with 'rotate' every step has new episodes to score, so none is stuck)"
         )
     if learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

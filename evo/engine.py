@@ -273,6 +273,12 @@ class Evolution:
         the same population."""
         with deap_uses(self.rng):
             self.rng.seed(self.conf.seed)
+            return self._breed_first()
+
+    def _breed_first(self) -> list[Any]:
+        """A first population drawn with the run's generator where it stands (a greedy
+        restart draws a new one)."""
+        with deap_uses(self.rng):
             pop_cfg = self.conf.population
             n = pop_cfg.size
             population: list[Any] = []
@@ -342,14 +348,20 @@ class Evolution:
 
     def _greedy_step(self) -> None:
         """One step of the greedy learner (:mod:`evobt.evo.greedy`): every neighbour of the
-        ``beam`` best trees, optionally screened on the first ``screen_episodes`` training
-        episodes; the next population is the beam and the neighbours scored on all of them."""
+        ``beam`` best trees (of distinct per-episode scores, so that the beam does not hold one
+        behaviour written several ways), optionally screened on the first ``screen_episodes``
+        training episodes; the next population is the beam and the neighbours scored on all.
+        With ``restarts``, a step with nothing new to score (stuck, every score cached) starts
+        a new climb from a new first population instead."""
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
         parents = []
+        behaviours = set()  # trees that score alike on every training episode play alike
         for ind in tools.selBest(self.population, len(self.population)):
-            if not any(_same_tree(ind, p) for p in parents):
+            key = tuple(ind.cases)
+            if key not in behaviours:
+                behaviours.add(key)
                 parents.append(ind)
             if len(parents) == lc.beam:
                 break
@@ -398,6 +410,12 @@ class Evolution:
         e2, h2 = self._evaluate(nxt, g)
         evals, hits = evals + e2, hits + h2
         episodes += e2 * len(seeds)
+        if lc.restarts and not evals:
+            # nothing new to score: the beam is where the last step left it, stuck; start a
+            # new climb from a new first population (the champion and hall of fame stay)
+            nxt = self._breed_first()
+            evals, hits = self._evaluate(nxt, g)
+            episodes = evals * len(seeds)
         self.population = nxt
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start, episodes=episodes)

@@ -108,17 +108,18 @@ def greedy(**over):
     return {"learner__kind": "greedy", "learner__beam": 2, **over}
 
 
-def test_a_greedy_run_never_loses_its_best_and_keeps_the_beam(tmp_path):
+def test_a_greedy_run_never_loses_its_best_and_its_beam_holds_distinct_behaviours(tmp_path):
     cfg = toy_config(**greedy(evaluation__seed_policy="by_seed"), population__size=4, seed=1)
     evo = Evolution(cfg, None, progress=False)
     evo.run(0)
     best = [evo.best().fitness.values[0]]
     for g in (1, 2, 3):
         ranked = sorted(evo.population, key=lambda i: -i.fitness.values[0])
-        top = {to_text(to_tree(i)) for i in ranked[:2]}
+        k = min(2, len({tuple(i.cases) for i in ranked}))
         evo.run(g)
-        now = {to_text(to_tree(i)) for i in evo.population}
-        assert top <= now  # the beam of the last step is in this one
+        beam = evo.population[:k]  # the next population: the beam, then the neighbours
+        assert to_text(to_tree(beam[0])) == to_text(to_tree(ranked[0]))
+        assert len({tuple(i.cases) for i in beam}) == k  # not one behaviour written twice
         best.append(evo.best().fitness.values[0])
     assert best == sorted(best)
     assert best[-1] > best[0]
@@ -204,3 +205,21 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
     Evolution.resume(part, progress=False).run(3)
     assert log_without_time(part) == log_without_time(whole)
     assert runfolder.read_log(part)[-1]["generation"] == 3
+
+
+def test_a_stuck_greedy_run_restarts_from_a_new_population_and_keeps_its_champion():
+    over = greedy(population__size=4, seed=2, evaluation__validation_episodes=2)
+    still = Evolution(toy_config(**over), None, progress=False)
+    still.run(3)
+    assert still.logbook[-1]["evaluations"] == 0  # stuck: the last step scored nothing new
+    evo = Evolution(toy_config(**over, learner__restarts=True), None, progress=False)
+    evo.run(3)
+    assert all(row["evaluations"] > 0 for row in evo.logbook)
+    first = {to_text(to_tree(i)) for i in evo.initial_population()}
+    assert {to_text(to_tree(i)) for i in evo.population} != first
+    assert evo.champion[1] >= still.champion[1]
+
+
+def test_restarts_refuse_rotating_seeds():
+    with pytest.raises(ConfigError, match="learner.restarts = true needs evaluation.seed_policy"):
+        toy_config(**greedy(learner__restarts=True, evaluation__seed_policy="rotate"))
