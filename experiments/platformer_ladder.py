@@ -94,9 +94,9 @@ def retry(difficulty: int, seeds: list[int], options: LookaheadOptions, cache: P
 def evolved(
     folders: list[Path], episodes: int
 ) -> dict[tuple[str, int], list[tuple[SuccessRate, int]]]:
-    """(initial population: random or seeded, plus "+predictive" when the env offered the
-    predictive conditions; difficulty) -> the held-out success and the generations of each
-    run's best tree."""
+    """(initial population: random or seeded, or "greedy" for the greedy learner, plus
+    "+predictive" when the env offered the predictive conditions; difficulty) -> the held-out
+    success and the generations of each run's best tree."""
     groups: dict[tuple[str, int], list[tuple[SuccessRate, int]]] = {}
     for root in folders:
         for cfg_file in sorted(root.rglob("config.toml")):
@@ -109,6 +109,8 @@ def evolved(
             env = build_env(cfg)
             rate = heldout_success(env, load(folder.path / "best.bt", env.vocabulary()), episodes)
             init = cfg["population"]["init"]
+            if cfg.get("learner", {}).get("kind", "gp") == "greedy":
+                init = "greedy"
             if cfg["env"].get("predictive", False):
                 init += "+predictive"
             key = (init, int(cfg["env"].get("difficulty", 2)))
@@ -121,6 +123,8 @@ LABELS = {
     "seeded": "evolved from the example (seeded) (pooled [Wilson 95 %])",
     "random+predictive": "evolved from random trees, predictive (pooled [Wilson 95 %])",
     "seeded+predictive": "evolved from the example, predictive (pooled [Wilson 95 %])",
+    "greedy": "greedy learner (pooled [Wilson 95 %])",
+    "greedy+predictive": "greedy learner, predictive (pooled [Wilson 95 %])",
 }
 
 
@@ -151,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
     options = LookaheadOptions(a.depth, a.repeat, a.beam)
     bigger = LookaheadOptions(*map(int, a.retry.split(","))) if a.retry else None
     groups = evolved(a.runs, a.episodes)
-    kinds = ("random", "seeded", "random+predictive", "seeded+predictive")
+    kinds = tuple(LABELS)
     labels = [init for init in kinds if any(k[0] == init for k in groups)]
     rows, data = [], []
     for d in a.difficulties:
