@@ -118,8 +118,16 @@ SCHEMA: dict[str, Any] = {
         "restarts": Key(
             bool,
             False,
-            "true or false (greedy: a step that finds nothing new starts a new climb from a "
-            "new first population; needs seed_policy 'fixed' or 'by_seed')",
+            "true or false (greedy: a stuck climb, see patience, starts again from a new "
+            "first population; needs seed_policy 'fixed' or 'by_seed')",
+        ),
+        "patience": Key(
+            int,
+            2,
+            "an integer from 1 to 1000 (greedy, with restarts: steps without a better best "
+            "tree before a new climb)",
+            minimum=1,
+            maximum=1000,
         ),
         "screen_episodes": Key(
             int,

@@ -138,6 +138,7 @@ class Evolution:
         self.validation_seeds = self._validation_seeds(conf.evaluation.validation_episodes)
         #: the tree with the best validation objective so far: (text, objective, fitness)
         self.champion: tuple[str, float, float] | None = None
+        self._climb_now = 0  # the greedy climb of the generation being recorded
 
     def _validation_seeds(self, n: int) -> list[int]:
         if not n:
@@ -151,9 +152,10 @@ class Evolution:
             ) from None
 
     def _log_fields(self) -> list[str]:
-        if not self.conf.evaluation.validation_episodes:
-            return list(LOG_FIELDS)
-        return [*LOG_FIELDS[:-1], *CHAMPION_FIELDS, LOG_FIELDS[-1]]
+        extra = [*CHAMPION_FIELDS] if self.conf.evaluation.validation_episodes else []
+        if self.conf.learner.kind == "greedy":
+            extra.append("climb")  # which climb of the greedy learner (restarts count up)
+        return [*LOG_FIELDS[:-1], *extra, LOG_FIELDS[-1]]
 
     def _load_seeds(self) -> list[Node]:
         """The seed trees as genomes see them (composites of more than four children nested),
@@ -351,8 +353,8 @@ class Evolution:
         ``beam`` best trees (of distinct per-episode scores, so that the beam does not hold one
         behaviour written several ways), optionally screened on the first ``screen_episodes``
         training episodes; the next population is the beam and the neighbours scored on all.
-        With ``restarts``, a step with nothing new to score (stuck, every score cached) starts
-        a new climb from a new first population instead."""
+        With ``restarts``, a stuck step (:meth:`_stuck`) is followed, in the same generation,
+        by a new climb from a new first population."""
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
@@ -410,15 +412,33 @@ class Evolution:
         e2, h2 = self._evaluate(nxt, g)
         evals, hits = evals + e2, hits + h2
         episodes += e2 * len(seeds)
-        if lc.restarts and not evals:
-            # nothing new to score: the beam is where the last step left it, stuck; start a
-            # new climb from a new first population (the champion and hall of fame stay)
+        climb = self._climb()
+        if lc.restarts and self._stuck(nxt, evals):
+            # start a new climb from a new first population (the champion and the hall of
+            # fame stay); this step's scores are spent, and counted
             nxt = self._breed_first()
-            evals, hits = self._evaluate(nxt, g)
-            episodes = evals * len(seeds)
+            e3, h3 = self._evaluate(nxt, g)
+            evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * len(seeds)
+            climb += 1
         self.population = nxt
+        self._climb_now = climb
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start, episodes=episodes)
+
+    def _climb(self) -> int:
+        """The greedy climb the last logged step belongs to (0 before any restart)."""
+        return int(self.logbook[-1].get("climb", 0)) if len(self.logbook) else 0
+
+    def _stuck(self, population: list[Any], evals: int) -> bool:
+        """Whether a greedy climb is stuck: nothing new was scored, or its best objective has
+        not grown for ``learner.patience`` steps (this one included)."""
+        if not evals:
+            return True
+        climb = self._climb()
+        history = [r["best_objective"] for r in self.logbook if r.get("climb", 0) == climb]
+        history.append(max(i.fitness.values[0] for i in population))
+        k = self.conf.learner.patience
+        return len(history) > k and max(history[-k:]) <= history[-k - 1]
 
     def _guard_search(self, population: list[Any], generation: int) -> tuple[int, int]:
         """:mod:`evobt.evo.guard_search` on the best tree: its best guard neighbour replaces
@@ -555,6 +575,7 @@ class Evolution:
             "best_size": len(best),
             "heldout_best": heldout,
             **champion_row,
+            **({"climb": self._climb_now} if self.conf.learner.kind == "greedy" else {}),
             "wall_seconds": round(seconds, 3),
         }
         self.logbook.record(**row)

@@ -223,3 +223,39 @@ def test_a_stuck_greedy_run_restarts_from_a_new_population_and_keeps_its_champio
 def test_restarts_refuse_rotating_seeds():
     with pytest.raises(ConfigError, match="learner.restarts = true needs evaluation.seed_policy"):
         toy_config(**greedy(learner__restarts=True, evaluation__seed_policy="rotate"))
+
+
+def test_a_climb_whose_best_stops_growing_for_patience_steps_restarts_and_is_logged():
+    over = greedy(population__size=4, seed=1, learner__restarts=True, learner__patience=1)
+    evo = Evolution(toy_config(**over), None, progress=False)
+    evo.run(6)
+    rows = list(evo.logbook)
+    climbs = [r["climb"] for r in rows]
+    assert climbs[0] == 0 and climbs[-1] >= 1
+    assert all(b - a in (0, 1) for a, b in zip(climbs, climbs[1:], strict=False))
+    for c in set(climbs):  # within a climb the best never gets worse
+        best = [r["best_objective"] for r in rows if r["climb"] == c]
+        assert best == sorted(best)
+
+
+@pytest.mark.parametrize(("patience", "stuck"), [(1, True), (2, True), (3, False)])
+def test_stuck_means_no_better_best_for_patience_steps(patience, stuck):
+    evo = Evolution(
+        toy_config(**greedy(learner__restarts=True, learner__patience=patience)),
+        None,
+        progress=False,
+    )
+    evo.run(0)
+    evo.logbook.clear()
+    for g, best in enumerate((1.0, 2.0, 2.0)):
+        evo.logbook.record(generation=g, best_objective=best, climb=0)
+    evo.population[0].fitness.values = (2.0,)
+    for ind in evo.population[1:]:
+        ind.fitness.values = (0.0,)
+    assert evo._stuck(evo.population, evals=10) is stuck
+    assert evo._stuck(evo.population, evals=0)  # nothing new scored: always stuck
+
+
+def test_gp_logs_have_no_climb_column(tmp_path):
+    d = run_toy(tmp_path, generations=1)
+    assert "climb" not in (d / "log.csv").read_text().splitlines()[0]
