@@ -384,7 +384,8 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.restarts = true needs evaluation.seed_policy = 'fixed' or "
             "'by_seed' (with 'rotate' every step has new episodes to score, so none is stuck)"
         )
-    if learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
+    greedy = learner["kind"] == "greedy"
+    if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(
             f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
             f"than evaluation.train_episodes = {ev['train_episodes']} (or 0: off)"

@@ -38,7 +38,7 @@ from evobt.evo.evaluation import (
     result_to_plain,
 )
 from evobt.evo.genome import make_pset, to_tree
-from evobt.evo.greedy import neighbours
+from evobt.evo.greedy import join, neighbours, split
 from evobt.evo.guard_search import guard_neighbours
 from evobt.evo.inputs import make_env
 from evobt.evo.operators import Limits, Variation, genome_ok
@@ -265,7 +265,8 @@ class Evolution:
         policy = self.conf.evaluation.seed_policy
         if policy == "fixed":
             return self.env.seeds("train", k)
-        block = generation if policy == "rotate" else self.conf.seed % (self.env.seed_range // k)
+        blocks = max(1, self.env.seed_range // k)
+        block = generation if policy == "rotate" else self.conf.seed % blocks
         return self.env.seeds("train", k * (block + 1))[k * block :]
 
     def initial_population(self) -> list[Any]:
@@ -372,7 +373,8 @@ class Evolution:
             c = self.cls(p)
             c.fitness.values, c.cases, c.task_fitness = p.fitness.values, p.cases, p.task_fitness
             beam.append(c)
-        seen = {to_text(to_tree(p)) for p in beam}
+        # the neighbours' flat form: genomes nest Fallbacks of more than four children
+        seen = {to_text(join(*split(to_tree(p)))) for p in beam}
         candidates = []
         for p in beam:
             for tree in neighbours(
@@ -414,8 +416,13 @@ class Evolution:
         episodes += e2 * len(seeds)
         climb = self._climb()
         if lc.restarts and self._stuck(nxt, evals):
-            # start a new climb from a new first population (the champion and the hall of
-            # fame stay); this step's scores are spent, and counted
+            # start a new climb from a new first population; the hall of fame and the
+            # champion see this step's trees first (its scores are spent, and counted)
+            self.hof.update(nxt)
+            if self.validation_seeds:
+                e4, h4 = self._update_champion(nxt)
+                evals, hits = evals + e4, hits + h4
+                episodes += e4 * len(self.validation_seeds)
             nxt = self._breed_first()
             e3, h3 = self._evaluate(nxt, g)
             evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * len(seeds)
@@ -540,6 +547,8 @@ class Evolution:
             self.pareto.update(self.population)
         best = self.best()
         best_tree = to_tree(best)
+        if self.conf.learner.kind == "greedy" and not self.validation_seeds:
+            best_tree = to_tree(self.hof[0])  # the best of all climbs, not of the last one
         heldout = self._heldout(best_tree)
         champion_row: dict[str, float] = {}
         if episodes is None:
@@ -597,16 +606,18 @@ class Evolution:
         )
         return res.fitness
 
-    def _update_champion(self) -> tuple[int, int]:
+    def _update_champion(self, population: list[Any] | None = None) -> tuple[int, int]:
         """Score this generation's best ``validation_candidates`` distinct trees on the
         validation episodes; the champion is the best validation objective so far (task fitness
         minus the size cost in single mode, task fitness in nsga2 mode). These evaluations
-        count in the run's budget. Returns (evaluations, cache hits)."""
+        count in the run's budget. Returns (evaluations, cache hits). ``population``: another
+        than the current one (a greedy step's, before a restart replaces it)."""
         k = self.conf.evaluation.validation_candidates
+        pop = self.population if population is None else population
         if self.multi:
-            ranked = sorted(self.population, key=lambda i: (-self._task_of(i), len(i)))
+            ranked = sorted(pop, key=lambda i: (-self._task_of(i), len(i)))
         else:
-            ranked = tools.selBest(self.population, len(self.population))
+            ranked = tools.selBest(pop, len(pop))
         picked: dict[str, Node] = {}
         for ind in ranked:
             tree = to_tree(ind)

@@ -7,8 +7,9 @@ Sequence of condition literals (``c`` or ``(not c)``) ending in an action, and o
 tries every tree one edit away (:func:`neighbours`):
 
 * a new rule ``(-> lit a)`` in front, for every literal and action;
-* one more literal in front of a rule's action; one literal dropped from a rule;
-* another action for a rule, or for the default (when the default is an action);
+* one more literal in front of a rule's action; one literal dropped from a rule of two or
+  more (a rule of one literal goes only as a whole);
+* another action for a rule, or an action for the default (whatever the default was);
 * a rule removed.
 
 The engine (:mod:`evobt.evo.engine`) keeps the ``beam`` best trees of each step and tries all

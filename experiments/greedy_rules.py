@@ -1,4 +1,7 @@
-"""A greedy decision-list learner for the platformer (an experiment, not yet an evobt learner).
+"""The prototype of the greedy learner (learner.kind = "greedy") on the platformer.
+
+It made results/reference/platformer_greedy_pilot/ and is kept for that; new work uses the
+learner (evo/greedy.py and the engine), which adds the beam, screening and restarts.
 
 In the spirit of the greedy learner of Colledanchise, Parasuraman and Ögren (IEEE Trans.
 Games 2019): the tree is a decision list ``(? (-> c.. a) ... default)``, grown one edit at a

@@ -259,3 +259,37 @@ def test_stuck_means_no_better_best_for_patience_steps(patience, stuck):
 def test_gp_logs_have_no_climb_column(tmp_path):
     d = run_toy(tmp_path, generations=1)
     assert "climb" not in (d / "log.csv").read_text().splitlines()[0]
+
+
+def test_a_beam_tree_of_many_rules_is_never_tried_again_as_a_neighbour():
+    from collections import Counter
+
+    from evobt.evo.evaluation import cache_key_text
+    from evobt.evo.greedy import make_rule
+
+    over = greedy(population__size=4, variation__max_size=60, variation__max_depth=10)
+    evo = Evolution(toy_config(**over), None, progress=False)
+    evo.run(0)
+    from evobt.evo.backends import make_backend
+
+    evo.backend = make_backend("serial")
+    c, a = evo.vocabulary.conditions, evo.vocabulary.actions
+    rules = tuple(make_rule(((c[i], False),), a[i]) for i in range(4))
+    b = join(rules, Leaf(a[1]))  # five children: the genome nests them
+    a_tree = join((make_rule(((c[0], True),), a[2]), *rules), Leaf(a[1]))  # b and one rule
+    pop = [evo.cls(evo.var.genome(t)) for t in (a_tree, b)]
+    evo._evaluate(pop, 0)
+    evo.population = pop
+    pop[0].cases = (0.0, 0.0)  # two behaviours: both are in the beam
+    evo._greedy_step()
+    counts = Counter(cache_key_text(to_tree(i)) for i in evo.population)
+    assert max(counts.values()) == 1
+
+
+def test_without_validation_a_restarted_run_keeps_the_best_tree_of_all_climbs(tmp_path):
+    over = greedy(population__size=4, seed=1, learner__restarts=True, learner__patience=1)
+    d = run_toy(tmp_path, "r", generations=8, **over)
+    rows = runfolder.read_log(d)
+    assert rows[-1]["climb"] >= 1
+    state = load_checkpoint(d)
+    assert (d / "best.bt").read_text().strip() == to_text(parse(state["hall_of_fame"][0][0]))
