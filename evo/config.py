@@ -112,6 +112,11 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=100,
         ),
+        "last_rule": Key(
+            bool,
+            False,
+            "true or false (greedy: new rules also go just before the default, not only in front)",
+        ),
         "max_conditions": Key(
             int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
         ),

@@ -381,6 +381,7 @@ class Evolution:
                 to_tree(p),
                 self.vocabulary,
                 max_rules=lc.max_rules,
+                last_rule=lc.last_rule,
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,
             ):

@@ -6,7 +6,8 @@ time. Here the tree is read as a decision list ``(? r1 .. rn default)``, each ru
 Sequence of condition literals (``c`` or ``(not c)``) ending in an action, and one greedy step
 tries every tree one edit away (:func:`neighbours`):
 
-* a new rule ``(-> lit a)`` in front, for every literal and action;
+* a new rule ``(-> lit a)`` in front, for every literal and action (with ``last_rule``, also
+  just before the default);
 * one more literal in front of a rule's action; one literal dropped from a rule of two or
   more (a rule of one literal goes only as a whole);
 * another action for a rule, or an action for the default (whatever the default was);
@@ -81,6 +82,7 @@ def _edits(
     max_rules: int,
     max_conditions: int,
     inverter: bool,
+    last_rule: bool,
 ) -> Iterator[Node]:
     rules, default = split(tree)
     signs = (False, True) if inverter else (False,)
@@ -90,6 +92,10 @@ def _edits(
         for lit in literals:
             for a in actions:
                 yield join((make_rule((lit,), a), *rules), default)
+        if rules and last_rule:  # "otherwise, if lit: a", just before the default
+            for lit in literals:
+                for a in actions:
+                    yield join((*rules, make_rule((lit,), a)), default)
     for i, rule in enumerate(rules):
         before, after = rules[:i], rules[i + 1 :]
         yield join(before + after, default)
@@ -120,13 +126,15 @@ def neighbours(
     max_rules: int,
     max_conditions: int,
     inverter: bool = True,
+    last_rule: bool = False,
 ) -> list[Node]:
     """Every tree one edit away from ``tree`` (module docstring), each once, in a fixed order
     (rule insertions first), without ``tree`` itself. ``max_rules`` bounds the rules in front
-    of the default, ``max_conditions`` the literals of a rule; ``inverter`` offers ``(not c)``."""
+    of the default, ``max_conditions`` the literals of a rule; ``inverter`` offers ``(not c)``;
+    ``last_rule`` also inserts each new rule just before the default (an "otherwise, if")."""
     seen = {to_text(tree)}
     out = []
-    for t in _edits(tree, vocabulary, max_rules, max_conditions, inverter):
+    for t in _edits(tree, vocabulary, max_rules, max_conditions, inverter, last_rule):
         text = to_text(t)
         if text not in seen:
             seen.add(text)
