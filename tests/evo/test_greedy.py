@@ -293,3 +293,12 @@ def test_without_validation_a_restarted_run_keeps_the_best_tree_of_all_climbs(tm
     assert rows[-1]["climb"] >= 1
     state = load_checkpoint(d)
     assert (d / "best.bt").read_text().strip() == to_text(parse(state["hall_of_fame"][0][0]))
+
+
+def test_last_rule_also_inserts_each_new_rule_just_before_the_default():
+    tree = parse("(? (-> c1 a1) a2)")
+    plain = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3)))
+    both = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3, last_rule=True)))
+    assert "(? (-> c1 a1) (-> (not c3) a1) a2)" in both - plain
+    assert "(? (-> (not c3) a1) (-> c1 a1) a2)" in plain & both
+    assert len(both - plain) == 3 * 2 * 2  # every literal and action, once more
