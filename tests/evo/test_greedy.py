@@ -301,4 +301,5 @@ def test_last_rule_also_inserts_each_new_rule_just_before_the_default():
     both = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3, last_rule=True)))
     assert "(? (-> c1 a1) (-> (not c3) a1) a2)" in both - plain
     assert "(? (-> (not c3) a1) (-> c1 a1) a2)" in plain & both
-    assert len(both - plain) == 3 * 2 * 2  # every literal and action, once more
+    # every literal and action once more, but (-> c1 a1) twice is one list at either end
+    assert len(both - plain) == 3 * 2 * 2 - 1
