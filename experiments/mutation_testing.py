@@ -70,18 +70,41 @@ CHECKPOINT_TESTS = [
     "tests/evo/test_cli_frontdoor.py",
 ]
 
+#: the bt tests that write or read BT.CPP XML (tests/bt whole: the planning and simplify
+#: property tests never reach the XML modules)
+XML_TESTS = [
+    "tests/bt/test_btcpp_xml.py",
+    "tests/bt/test_btcpp_import.py",
+    "tests/bt/test_btcpp_import_traces.py",
+    "tests/bt/test_btcpp_ports.py",
+    "tests/bt/test_btcpp_traces.py",
+    "tests/bt/test_formats_roundtrip.py",
+    "tests/bt/test_give_up_after.py",
+    "tests/bt/test_node_kinds.py",
+]
+#: the tests of the fetch env (its leaves are read by nothing else in tests/envs)
+FETCH_TESTS = [
+    "tests/envs/test_fetch_env.py",
+    "tests/envs/test_fetch_leaves.py",
+    "tests/envs/test_fetch_doomed.py",
+    "tests/envs/test_fetch_period_state.py",
+    "tests/envs/test_fetch_determinism.py",
+    "tests/envs/test_episode_metrics_pinned.py",
+]
+
 #: group -> (modules under the evobt/ copy, test paths, extra pytest arguments)
 GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "runner": (["bt/runner.py", "bt/runner_kinds.py"], ["tests/bt"], []),
     "simplify": (["bt/simplify.py"], ["tests/bt"], []),
     "planning": (["bt/planning.py"], ["tests/bt"], []),
-    "xml": (["bt/btcpp_xml.py", "bt/btcpp_import.py", "bt/btcpp_names.py"], ["tests/bt"], []),
+    "xml": (["bt/btcpp_xml.py", "bt/btcpp_import.py", "bt/btcpp_names.py"], XML_TESTS, []),
+    "plan-search": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], []),
     "evaluation": (["evo/evaluation.py", "evo/seeding.py"], ["tests/evo"], NO_DASK),
     "operators": (["evo/operators.py"], OPERATOR_TESTS, NO_DASK),
     "checkpoint": (["evo/checkpoint.py"], CHECKPOINT_TESTS, [*NO_DASK, "-k", NO_SIGNALS]),
     "sensors": (["envs/platformer/sensors.py"], ["tests/envs"], []),
     "platformer-fitness": (["envs/platformer/env.py"], ["tests/envs"], []),
-    "fetch-leaves": (["envs/fetch/leaves.py"], ["tests/envs"], []),
+    "fetch-leaves": (["envs/fetch/leaves.py"], FETCH_TESTS, []),
 }
 
 #: folders the tests read besides tests/ (scripts, configs, docs, the reference results)
