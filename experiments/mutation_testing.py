@@ -92,13 +92,17 @@ FETCH_TESTS = [
     "tests/envs/test_episode_metrics_pinned.py",
 ]
 
+#: the look-ahead's property tests over many generated domains (1-2 min each under load,
+#: per mutant): the group keeps its tests of one behaviour each
+NO_BULK = ["-k", "not measured_random_set and not side_effect_domains and not monotone_domains"]
+
 #: group -> (modules under the evobt/ copy, test paths, extra pytest arguments)
 GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "runner": (["bt/runner.py", "bt/runner_kinds.py"], ["tests/bt"], []),
     "simplify": (["bt/simplify.py"], ["tests/bt"], []),
     "planning": (["bt/planning.py"], ["tests/bt"], []),
     "xml": (["bt/btcpp_xml.py", "bt/btcpp_import.py", "bt/btcpp_names.py"], XML_TESTS, []),
-    "plan-search": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], []),
+    "plan-search": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], NO_BULK),
     "evaluation": (["evo/evaluation.py", "evo/seeding.py"], ["tests/evo"], NO_DASK),
     "operators": (["evo/operators.py"], OPERATOR_TESTS, NO_DASK),
     "checkpoint": (["evo/checkpoint.py"], CHECKPOINT_TESTS, [*NO_DASK, "-k", NO_SIGNALS]),

@@ -97,6 +97,12 @@ def test_expand_on_failure_ticks_at_most_max_ticks_times():
     assert res.ticks == 3 and res.status is bt.RUNNING and len(calls) == 2
 
 
+def test_expand_on_failure_stops_after_10_000_ticks_by_default():
+    leaves = {"extend_arm": lambda: bt.RUNNING, "arm_extended": lambda: False}
+    res = expand_on_failure("arm_extended", ROOM, leaves)
+    assert res.ticks == 10_000 and res.status is bt.RUNNING
+
+
 def test_expand_on_failure_carries_give_up_counts_over_expansions():
     # g by act_a (needs p) or act_b (needs q); doomed_after=1. The first full tick fails the
     # act_a alternative once, which gives it up; expanding p afterwards must not revive it.
@@ -229,6 +235,32 @@ def test_expand_on_failure_never_expands_a_condition_twice():
     res = expand_on_failure(["a", "b"], acts, leaves, max_ticks=50)
     assert res.expanded == ("a", "b") and res.ticks == 3 and res.status is bt.FAILURE
     assert res.conflicts == (Conflict("b", "a", ("b1",), "the goal Sequence"),)
+
+
+def test_expand_on_failure_prunes_what_falsifies_a_condition_left_without_ways():
+    # y's only way falsifies w, which nothing achieves: y1 is pruned once y is expanded, and y
+    # must then hold as it is, so z1 (which falsifies y) is pruned too, leaving z2
+    acts = [A("y1", (), "y", ("w",)), A("z1", (), "z", ("y",)), A("z2", (), "z")]
+
+    def world() -> tuple[set[str], dict]:
+        state = {"w", "y"}
+
+        def act(a: A):
+            def run() -> bt.Status:
+                state.difference_update(a.breaks)
+                state.update(a.post)
+                return bt.SUCCESS
+
+            return run
+
+        leaves = {c: (lambda c=c: c in state) for c in ("w", "y", "z")}
+        return state, leaves | {a.name: act(a) for a in acts}
+
+    _, leaves = world()
+    res = expand_on_failure(["w", "z", "y"], acts, leaves, max_ticks=50)
+    assert res.expanded == ("z", "y") and bt.to_text(res.tree) == "(-> w (? z z2) y)"
+    _, fresh = world()  # the tree it returns solves the task from the start
+    assert bt.Runner(res.tree, fresh).tick() is bt.SUCCESS
 
 
 # -- bad input: what each refusal says ---------------------------------------------------------
