@@ -144,26 +144,26 @@ REFERENCES: dict[str, Reference] = {
     ),
     "fetch_regions": _regions(),
     "platformer_study": Reference(
-        about="the greedy learner from random decision lists: experiments/platformer.toml, "
-        "10 seeds",
-        path="platformer_greedy_study",
+        about="platformer from random trees: experiments/platformer.toml, 10 seeds",
+        path="platformer_study",
         commands=(
             ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
             + ("--threshold", "2500", "--reference", "experiments/platformer_example.bt")
             + ("--out", "{out}", "-q"),
         ),
-        cost="about 60 min on 2 cores",
+        cost="about 50-75 min on 2 cores",
     ),
-    "platformer_gp_study": Reference(
-        about="GP from random trees: experiments/platformer_gp.toml, 10 seeds",
-        path="platformer_study",
+    "platformer_greedy_study": Reference(
+        about="the greedy learner from random decision lists: "
+        "experiments/platformer_greedy.toml, 10 seeds",
+        path="platformer_greedy_study",
         commands=(
-            ("study", "experiments/platformer_gp.toml", "--seeds", "10", "--workers", "2")
+            ("study", "experiments/platformer_greedy.toml", "--seeds", "10", "--workers", "2")
             + ("--set", "name=platformer")
             + ("--threshold", "2500", "--reference", "experiments/platformer_example.bt")
             + ("--out", "{out}", "-q"),
         ),
-        cost="about 50-75 min on 2 cores",
+        cost="about 80 min on 2 cores",
     ),
 }
 
