@@ -36,14 +36,19 @@ def _bare_physics_seconds(env: BTEnv, seed: int, steps: int) -> float:
 
 def _timer_overhead_s(n: int = 2000) -> float:
     """Seconds that timing one no-op call with perf_counter reports (the bias of the timed
-    steps in :func:`episode_physics_seconds`, subtracted there)."""
+    steps in :func:`episode_physics_seconds`, subtracted there): the median of ``n`` timed
+    calls. A mean would take in any time slice lost to another process during the loop, and
+    a few milliseconds spread over the samples, subtracted once per physics step, would make
+    an episode's physics look too quick (and a minimum over repeated runs picks just that
+    run)."""
     pc = time.perf_counter
-    acc = 0.0
+    samples = []
     for _ in range(n):
         t0 = pc()
         _noop()
-        acc += pc() - t0
-    return acc / n
+        samples.append(pc() - t0)
+    samples.sort()
+    return samples[n // 2]
 
 
 def episode_physics_seconds(env: BTEnv, tree: Node, seed: int) -> tuple[float, int]:
