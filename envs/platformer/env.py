@@ -195,13 +195,14 @@ class PlatformerEnv(BTEnv):
 
         def obstacle(k: int) -> LeafFn:
             def f() -> bool:
-                return S.grid.cells[S.base + S.flat_offsets[k]] == 1
+                return S.cells[S.base + S.flat_offsets[k]] == 1
 
             return f
 
         def enemy(k: int) -> LeafFn:
-            def f() -> bool:
-                return (S.base + S.flat_offsets[k]) in S.enemies()
+            def f() -> bool:  # Senses.enemies(), its per-period cache read here
+                cells = S.enemy_cells if S.enemy_stamp == S.stamp else S.enemies()
+                return (S.base + S.flat_offsets[k]) in cells
 
             return f
 
@@ -221,7 +222,7 @@ class PlatformerEnv(BTEnv):
             return S.world.on_ground
 
         def can_jump() -> bool:  # on the ground with no solid tile right above the head
-            return S.world.on_ground and S.grid.cells[S.base + S.grid.stride] != 1
+            return S.world.on_ground and S.cells[S.base + S.grid.stride] != 1
 
         def can_shoot() -> bool:
             return S.world.can_shoot()

@@ -23,6 +23,8 @@ import math
 from evobt.envs.platformer.level import Level
 from evobt.envs.platformer.world import FALL_LIMIT, World
 
+_floor = math.floor
+
 NEAR_AHEAD = 2.5  #: tiles ahead within which ``enemy_near`` sees an enemy
 NEAR_HEIGHT = 1.0  #: tiles of height difference ``enemy_near`` accepts
 MAX_FLIGHT = 2.5  #: s of flight :meth:`Senses.jump_lands_safe` predicts at most
@@ -85,6 +87,8 @@ class Senses:
     __slots__ = (
         "world",
         "grid",
+        "cells",
+        "clamp",
         "field",
         "offsets",
         "flat_offsets",
@@ -103,6 +107,8 @@ class Senses:
         self.offsets = cell_offsets(field)
         self.world: World | None = None
         self.grid: TileGrid | None = None
+        self.cells = b""  #: the grid's cells (the leaves read them every tick)
+        self.clamp = (0, 0, 0, 0, 0)  #: TileGrid.index's bounds, the stride, the pad's offset
         self.flat_offsets: tuple[int, ...] = ()
         self.base = 0
         self.col = 0
@@ -116,18 +122,27 @@ class Senses:
     def attach(self, world: World, grid: TileGrid) -> None:
         self.world = world
         self.grid = grid
+        self.cells = grid.cells
         s = grid.stride
+        p = grid.pad
+        self.clamp = (1 - p, grid.width + p - 2, grid.height + p - 2, s, p * s + p)
         self.flat_offsets = tuple(dr * s + dc for dc, dr in self.offsets)
         self.enemy_stamp = -1
         self.jump_stamp = -1
         self.update()
 
     def update(self) -> None:
+        """After a period: the player's cell and its flat index (:meth:`TileGrid.index`,
+        written out: this runs every tick)."""
         w = self.world
-        x, y = w.px, w.py
-        self.col = math.floor(x)
-        self.row = math.floor(y)
-        self.base = self.grid.index(self.col, self.row)
+        col = _floor(w.px)
+        row = _floor(w.py)
+        self.col = col
+        self.row = row
+        lo, col_hi, row_hi, stride, corner = self.clamp
+        c = lo if col < lo else (col_hi if col > col_hi else col)
+        r = lo if row < lo else (row_hi if row > row_hi else row)
+        self.base = r * stride + c + corner
         self.stamp += 1
 
     def enemies(self) -> frozenset[int]:
@@ -149,14 +164,14 @@ class Senses:
     # -- named senses (also used by the leaves) ---------------------------------------
 
     def obstacle(self, k: int) -> bool:
-        return self.grid.cells[self.base + self.flat_offsets[k]] == 1
+        return self.cells[self.base + self.flat_offsets[k]] == 1
 
     def enemy(self, k: int) -> bool:
         return (self.base + self.flat_offsets[k]) in self.enemies()
 
     def wall_ahead(self) -> bool:
         """A solid tile right of the player's cell, at its own row."""
-        return self.grid.cells[self.base + 1] == 1
+        return self.cells[self.base + 1] == 1
 
     def pit_ahead(self) -> bool:
         """One of the next two columns has no solid tile below the player's row."""

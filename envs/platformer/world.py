@@ -34,11 +34,21 @@ try:  # pymunk's C functions: the per-period reads and writes without Vec2d obje
     _EACH_ARBITER = _cp.cpBodyEachArbiter
     _GET_NORMAL = _cp.cpArbiterGetNormal
 
+    _FROM_HANDLE = _ffi.from_handle
+
     @_ffi.callback("void(cpBody *, cpArbiter *, void *)")
     def _touch_c(body: object, arbiter: object, data: object) -> None:
-        """:meth:`World._touch` called from C: one contact of the player."""
+        """:meth:`World._contact` called from C (one contact of the player), written out."""
         n = _GET_NORMAL(arbiter)
-        _ffi.from_handle(data)._contact(n.x, n.y)
+        w = _FROM_HANDLE(data)
+        if n.y < -0.7:
+            w.on_ground = True
+        else:
+            nx = n.x
+            if nx > 0.7:
+                w.wall_right = True
+            elif nx < -0.7:
+                w.wall_left = True
 
     FAST = True
 except Exception:  # pragma: no cover - another pymunk layout, or no C callbacks here
@@ -80,6 +90,25 @@ def _merged(level: Level) -> tuple[tuple[int, int, int, int], ...]:
             _RECTS.clear()
         _RECTS[level.rows] = rects
     return rects
+
+
+_SOLID: dict[tuple[str, ...], bytes] = {}
+
+
+def _solid_rows(level: Level) -> bytes:
+    """``level``'s tiles as flat bytes, row 0 (the bottom) first: 1 where
+    :meth:`Level.is_solid`; cached by the level's rows, like :func:`_merged`."""
+    solid = _SOLID.get(level.rows)
+    if solid is None:
+        solid = bytes(
+            1 if level.is_solid(col, row) else 0
+            for row in range(level.height)
+            for col in range(level.width)
+        )
+        if len(_SOLID) >= 256:
+            _SOLID.clear()
+        _SOLID[level.rows] = solid
+    return solid
 
 
 def merge_rectangles(level: Level) -> list[tuple[int, int, int, int]]:
@@ -135,10 +164,15 @@ class World:
         iterations: int = 6,
     ) -> None:
         self.level = level
+        self._solid = _solid_rows(level)  # is_solid(col, row) = _solid[row * width + col]
         self.p = params
         self.dt = dt
         self.steps_per_tick = steps_per_tick
         self.tick_dt = dt * steps_per_tick
+        self._step_range = range(steps_per_tick)
+        # the most speed change one period allows, on the ground and in the air
+        self._ground_dv = params.ground_accel * self.tick_dt
+        self._air_dv = params.air_accel * self.tick_dt
         space = pymunk.Space()
         space.solver_mode = pymunk.SolverMode.BASELINE
         space.iterations = iterations
@@ -261,7 +295,9 @@ class World:
         0 = no input), ``jump`` (take off if on the ground), ``shoot`` (fire if allowed).
 
         Python works once per period, around the ``steps_per_tick`` physics steps: the
-        player's velocity is read once before them, its position and contacts once after."""
+        player's velocity is read once before them, its position and contacts once after.
+        The common case (no stomp, no fireball, no spawn due) is written out here; the rest
+        is :meth:`_after_steps` and :meth:`_after_move`, which the plain pymunk path calls."""
         if not FAST:  # the plain pymunk path
             return self._tick_slow(move, jump, shoot)
         ptr = self._pptr
@@ -269,19 +305,37 @@ class World:
         dvx, dvy = self._controls(move, jump, shoot, v.x, v.y)
         if dvx != 0.0 or dvy != 0.0:
             _APPLY_IMPULSE(ptr, (dvx, dvy), (0, 0))  # mass 1: impulse = velocity change
-        t = self.tick_dt
-        step = self.space.step
+        step = self.space.step  # looked up per period: a benchmark may time the steps
         dt = self.dt
-        for _ in range(self.steps_per_tick):
+        for _ in self._step_range:
             step(dt)
+        t = self.tick_dt
         self.physics_steps += self.steps_per_tick
         self.time += t
         self.ticks += 1
-        self._after_steps(t)
+        if self._stomped:
+            for e in self._stomped:
+                self._remove_enemy(e)
+            self._stomped.clear()
+        if self.enemies:
+            self._walk_enemies(t)
         pos = _GET_POSITION(ptr)
-        x, y = pos.x, pos.y
-        self.px, self.py = x, y
-        self._after_move(x, y, t)
+        x = pos.x
+        y = pos.y
+        self.px = x
+        self.py = y
+        if self.fireballs:
+            self._move_fireballs(t)
+        if x > self.max_x:
+            self.max_x = x
+        if y < FALL_LIMIT:
+            self.dead = True
+            self.fell = True
+        if x >= self.flag_x and not self.dead:
+            self.completed = True
+        pending = self.pending
+        if pending and pending[0].col < x + SPAWN_AHEAD:
+            self._spawn_enemies()
         self.on_ground = self.wall_left = self.wall_right = False
         _EACH_ARBITER(ptr, _touch_c, self._handle)
 
@@ -314,27 +368,29 @@ class World:
     ) -> tuple[float, float]:
         """The period's inputs at velocity (vx, vy): sets facing, takes off, fires; returns
         the velocity change to apply (the impulse, mass 1)."""
-        p = self.p
-        t = self.tick_dt
-        dvx = 0.0
         if move > 0.0:
             self.facing = 1
+            if self.wall_right:
+                move = 0.0  # pressing into a wall it touches: no push (keeps penetration at 0)
         elif move < 0.0:
             self.facing = -1
-        if (move > 0.0 and self.wall_right) or (move < 0.0 and self.wall_left):
-            move = 0.0  # pressing into a wall it touches: no push (keeps penetration at zero)
-        if move != 0.0 or self.on_ground:
-            limit = (p.ground_accel if self.on_ground else p.air_accel) * t
+            if self.wall_left:
+                move = 0.0
+        dvx = 0.0
+        on_ground = self.on_ground
+        if move != 0.0 or on_ground:
+            limit = self._ground_dv if on_ground else self._air_dv
             dvx = move - vx
             if dvx > limit:
                 dvx = limit
             elif dvx < -limit:
                 dvx = -limit
         dvy = 0.0
-        if jump and self.on_ground:
-            dvy = p.jump_speed - vy
+        if jump and on_ground:
+            dvy = self.p.jump_speed - vy
             self.on_ground = False
         if shoot and self.can_shoot():
+            p = self.p
             self.fireballs.append([self.px + 0.5 * self.facing, self.py, float(self.facing), 0.0])
             self.shoot_ready_at = self.time + p.fireball_cooldown
         return dvx, dvy
@@ -362,13 +418,37 @@ class World:
     def _walk_enemies(self, t: float) -> None:
         """After a period: cache positions, turn enemies that were blocked (moved less than
         half their way), restore the speed of any that were slowed, drop fallen ones."""
+        if not FAST:  # the plain pymunk path
+            return self._walk_enemies_slow(t)
+        fallen = None
+        get = _GET_POSITION
+        for e in self.enemies:
+            pos = get(e.ptr)
+            x = pos.x
+            y = pos.y
+            moved = (x - e.x) * e.direction
+            e.x = x
+            e.y = y
+            if y < ENEMY_FALL_LIMIT:
+                if fallen is None:
+                    fallen = []
+                fallen.append(e)
+                continue
+            way = e.speed * t
+            if moved < 0.5 * way:
+                e.direction = -e.direction  # blocked by a wall or another enemy: turn
+                _SET_VELOCITY(e.ptr, (e.direction * e.speed, _GET_VELOCITY(e.ptr).y))
+            elif abs(moved - way) > 1e-6 * way:
+                _SET_VELOCITY(e.ptr, (e.direction * e.speed, _GET_VELOCITY(e.ptr).y))
+        if fallen is not None:
+            for e in fallen:
+                self._remove_enemy(e)
+
+    def _walk_enemies_slow(self, t: float) -> None:
+        """:meth:`_walk_enemies` through pymunk's Python objects."""
         fallen = []
         for e in self.enemies:
-            if FAST:
-                pos = _GET_POSITION(e.ptr)
-                x, y = pos.x, pos.y
-            else:  # the plain pymunk path
-                x, y = e.body.position
+            x, y = e.body.position
             moved = (x - e.x) * e.direction
             e.x, e.y = x, y
             if y < ENEMY_FALL_LIMIT:
@@ -410,24 +490,30 @@ class World:
         """Sweep each fireball over this period's flight: it stops at the first solid tile or
         kills the first enemy whose box it crosses."""
         p = self.p
-        level = self.level
+        speed = p.fireball_speed
+        solid = self._solid
+        width = self.level.width
+        height = len(self.level.rows)
         reach = 0.5 * p.enemy_size + 0.25
+        floor = math.floor
         keep = []
         for fb in self.fireballs:
             x, y, d, flown = fb
-            nx = x + d * p.fireball_speed * t
+            nx = x + d * speed * t
             lo, hi = (x, nx) if d > 0 else (nx, x)
-            row = math.floor(y)
+            row = floor(y)
             wall_at = None
-            for col in range(math.floor(lo), math.floor(hi) + 1):
-                if level.is_solid(col, row):
-                    edge = float(col) if d > 0 else col + 1.0
-                    if lo - 1e-9 <= edge <= hi + 1e-9 or math.floor(x) == col:
-                        wall_at = (
-                            edge
-                            if wall_at is None
-                            else (min(wall_at, edge) if d > 0 else max(wall_at, edge))
-                        )
+            if 0 <= row < height:  # outside the map no tile is solid (Level.is_solid)
+                base = row * width
+                for col in range(max(floor(lo), 0), min(floor(hi) + 1, width)):
+                    if solid[base + col]:
+                        edge = float(col) if d > 0 else col + 1.0
+                        if lo - 1e-9 <= edge <= hi + 1e-9 or floor(x) == col:
+                            wall_at = (
+                                edge
+                                if wall_at is None
+                                else (min(wall_at, edge) if d > 0 else max(wall_at, edge))
+                            )
             if wall_at is not None:
                 lo, hi = (x, wall_at) if d > 0 else (wall_at, x)
             victim = None
