@@ -44,6 +44,7 @@ from evobt.envs.fetch.world import HOLD_DIST, World
 
 #: a held object farther than this from its grip point has slipped out
 SLIP_DIST = 0.25
+_hypot = math.hypot
 
 DEFAULT_WEIGHTS: dict[str, float] = {
     "success": 100.0,  # 1 when the required objects are delivered
@@ -82,6 +83,7 @@ class FetchEnv(BTEnv):
         self.max_steps = max_steps
         self.dt = 1.0 / self.physics_hz
         self.tick_dt = self.dt * self.steps_per_tick
+        self._step_range = range(self.steps_per_tick)
         sc = self.scenario
         self._specs = leaf_specs(spare=sc.blocked or sc.doomed, doomed=sc.doomed)
         self._vocabulary = Vocabulary(
@@ -189,19 +191,23 @@ class FetchEnv(BTEnv):
         if self.done:
             return True
         vx, vy = (0.0, 0.0) if self.depleted else self._cmd
-        v = math.hypot(vx, vy)
+        v = _hypot(vx, vy)
         if v > MAX_SPEED:  # the velocity controller's limit
             vx, vy = vx * MAX_SPEED / v, vy * MAX_SPEED / v
         w.drive(vx, vy)
-        x0, y0 = self.rx, self.ry
-        w.step(self.steps_per_tick)
-        self.steps += self.steps_per_tick
+        x0 = self.rx
+        y0 = self.ry
+        step = w.space.step  # World.step written out; looked up per period (benchmarks time it)
+        dt = self.dt
+        for _ in self._step_range:
+            step(dt)
+        steps = self.steps + self.steps_per_tick
+        self.steps = steps
         self.ticks += 1
         self._read_state()
-        rx, ry = self.rx, self.ry
-        level = self.battery - (
-            self._drain_per_m * math.hypot(rx - x0, ry - y0) + self._drain_per_tick
-        )
+        rx = self.rx
+        ry = self.ry
+        level = self.battery - (self._drain_per_m * _hypot(rx - x0, ry - y0) + self._drain_per_tick)
         if self._charging_now and self._at_charger():
             level += self._charge_per_tick
         level = min(max(level, 0.0), 100.0)
@@ -216,18 +222,36 @@ class FetchEnv(BTEnv):
             self.ever_grasped = True
             self.held_ticks += 1
             ax, ay = w.grip_anchor
-            if math.hypot(self.ox[held] - rx - ax, self.oy[held] - ry - ay) > SLIP_DIST:
+            if _hypot(self.ox[held] - rx - ax, self.oy[held] - ry - ay) > SLIP_DIST:
                 self._event("slip")
+            held = w.held  # a slip let go
         if self._disturbances:
             self._disturb()
-        a = self._approach_distance()
+            held = w.held
+        # _approach_distance() and _delivered(), written out over the period's state
+        in_goal = self._in_goal
+        delivered = 0
+        if held >= 0:
+            a = 0.0
+            for i, at in enumerate(in_goal):
+                if at and i != held:
+                    delivered += 1
+        else:
+            best = INF
+            dist = self._dist
+            for i, at in enumerate(in_goal):
+                if at:
+                    delivered += 1
+                else:
+                    best = min(best, max(dist[i] - NEAR_OBJECT, 0.0))
+            a = 0.0 if best == INF else best
         if a < self.closest_approach:
             self.closest_approach = a
         self._cmd = (0.0, 0.0)
         self._charging_now = False
         if (
-            self._delivered() >= self.scenario.required
-            or self.steps >= self.max_steps
+            delivered >= self.scenario.required
+            or steps >= self.max_steps
             or (self.depleted and not self._at_charger())
         ):
             self.done = True
@@ -318,12 +342,15 @@ class FetchEnv(BTEnv):
         the leaves and the bookkeeping ask for several times per period: which objects lie in
         the goal area and how far each is from the robot. The lists are updated in place."""
         self._routes: dict[tuple[float, float, float], tuple[Any, int]] = {}
-        ox, oy = self.ox, self.oy
+        ox = self.ox
+        oy = self.oy
         rx, ry = self.world.read_into(ox, oy)
-        self.rx, self.ry = rx, ry
+        self.rx = rx
+        self.ry = ry
         gx, gy = self.goal
-        hypot = math.hypot
-        in_goal, dist = self._in_goal, self._dist
+        hypot = _hypot
+        in_goal = self._in_goal
+        dist = self._dist
         for i in range(len(ox)):
             x = ox[i]
             y = oy[i]

@@ -38,6 +38,7 @@ try:  # pymunk's C functions: reading a position without building a Vec2d is 3x 
     _SET_VELOCITY = _cp.cpBodySetVelocity
 except (ImportError, AttributeError):  # pragma: no cover - another pymunk layout
     _GET_POSITION = _SET_VELOCITY = None
+_copysign = math.copysign
 _NOTHING = pymunk.ShapeFilter(categories=0, mask=0)
 _EVERYTHING = pymunk.ShapeFilter()
 
@@ -98,7 +99,8 @@ class World:
         self.held = -1
         self._grip: pymunk.PivotJoint | None = None
         self._driven = (0.0, 0.0)  # the control body's velocity (it starts at rest)
-        self._robot_ptr = self.robot._body  # the C bodies, for read_into
+        self._robot_ptr = self.robot._body  # the C bodies, for read_into and drive
+        self._control_ptr = self.control._body
         self._object_ptrs = [b._body for b in self.objects]
         self.grip_anchor = (0.0, 0.0)
 
@@ -120,13 +122,18 @@ class World:
         """Command the robot's velocity (m/s) for the next steps (a command equal to the
         current one is not sent again: the control body keeps its velocity)."""
         dx, dy = self._driven
-        if vx == dx and vy == dy and (vx and vy or (_same(vx, dx) and _same(vy, dy))):
+        if (  # _same(vx, dx) and _same(vy, dy), written out
+            vx == dx
+            and vy == dy
+            and (vx != 0.0 or _copysign(1.0, vx) == _copysign(1.0, dx))
+            and (vy != 0.0 or _copysign(1.0, vy) == _copysign(1.0, dy))
+        ):
             return
         self._driven = (vx, vy)
         if _SET_VELOCITY is None:  # the plain pymunk path
             self.control.velocity = (vx, vy)
         else:
-            _SET_VELOCITY(self.control._body, (vx, vy))
+            _SET_VELOCITY(self._control_ptr, (vx, vy))
 
     def read_into(self, ox: list[float], oy: list[float]) -> tuple[float, float]:
         """Write the objects' x and y into ``ox`` and ``oy`` (in place) and return the
