@@ -32,13 +32,21 @@ NEAR_R = NEAR_OBJECT - 0.05
 PLACE_TOL = GOAL_R - OBJECT_R
 
 LeafFn = Callable[[], "Status | bool"]
+_hypot = math.hypot
 
 
 # -- conditions ------------------------------------------------------------------------------
 
 
 def robot_near_object(env: FetchEnvT) -> bool:
-    return env._near(env._current())
+    """``env._near(env._current())``, written out (a leaf of nearly every tree)."""
+    if env.world.held >= 0:  # the held object is the current one, and near
+        return True
+    at = env._in_goal
+    for i in env.main_objects:
+        if not at[i]:
+            return env._dist[i] <= NEAR_OBJECT
+    return False
 
 
 def object_in_gripper(env: FetchEnvT) -> bool:
@@ -47,7 +55,7 @@ def object_in_gripper(env: FetchEnvT) -> bool:
 
 def near_goal(env: FetchEnvT) -> bool:
     g = env.goal
-    return math.hypot(env.rx - g[0], env.ry - g[1]) < NEAR_GOAL
+    return _hypot(env.rx - g[0], env.ry - g[1]) < NEAR_GOAL
 
 
 def object_at_goal(env: FetchEnvT) -> bool:
@@ -55,10 +63,12 @@ def object_at_goal(env: FetchEnvT) -> bool:
 
 
 def free_path_to_object_exists(env: FetchEnvT) -> bool:
+    if env.world.held >= 0:  # the held object is the current one
+        return True
     cur = env._current()
     if cur < 0:
         return False
-    return env.world.held == cur or env._path(env.ox[cur], env.oy[cur], NEAR_R)
+    return env._route(env.ox[cur], env.oy[cur], NEAR_R)[1] >= 0
 
 
 def free_path_to_goal_exists(env: FetchEnvT) -> bool:
@@ -106,9 +116,10 @@ def steer(env: FetchEnvT, tx: float, ty: float, radius: float, stop: float) -> S
     f, c = env._route(tx, ty, radius)
     if c < 0:
         return FAILURE
-    wx, wy = env.grid.waypoint(f, c)
+    wp = f.waypoints.get(c)  # Grid.waypoint's cache, read here
+    wx, wy = env.grid.waypoint(f, c) if wp is None else wp
     dx, dy = wx - env.rx, wy - env.ry
-    d = math.hypot(dx, dy)
+    d = _hypot(dx, dy)
     if d < 1e-9:
         return RUNNING
     speed = MAX_SPEED

@@ -36,11 +36,39 @@ try:  # pymunk's C functions: reading a position without building a Vec2d is 3x 
 
     _GET_POSITION = _cp.cpBodyGetPosition
     _SET_VELOCITY = _cp.cpBodySetVelocity
+    _SET_FRICTION = _cp.cpShapeSetFriction
+    _SET_COLLISION_TYPE = _cp.cpShapeSetCollisionType
+    _SET_MAX_BIAS = _cp.cpConstraintSetMaxBias
+    _SET_MAX_FORCE = _cp.cpConstraintSetMaxForce
 except (ImportError, AttributeError):  # pragma: no cover - another pymunk layout
-    _GET_POSITION = _SET_VELOCITY = None
+    _GET_POSITION = _SET_VELOCITY = _SET_FRICTION = _SET_COLLISION_TYPE = None
+    _SET_MAX_BIAS = _SET_MAX_FORCE = None
 _copysign = math.copysign
 _NOTHING = pymunk.ShapeFilter(categories=0, mask=0)
 _EVERYTHING = pymunk.ShapeFilter()
+
+
+def _shape_props(shape: pymunk.Shape, friction: float, collision_type: int) -> None:
+    """``shape.friction`` and ``shape.collision_type`` set (pymunk's property setters are
+    plain calls of these C setters: called directly when reachable, a world has dozens)."""
+    if _SET_FRICTION is None:  # the plain pymunk path
+        shape.friction = friction
+        shape.collision_type = collision_type
+    else:
+        ptr = shape._shape
+        _SET_FRICTION(ptr, friction)
+        _SET_COLLISION_TYPE(ptr, collision_type)
+
+
+def _joint_limits(joint: pymunk.Constraint, max_bias: float, max_force: float) -> None:
+    """``joint.max_bias`` and ``joint.max_force`` set (as :func:`_shape_props`)."""
+    if _SET_MAX_BIAS is None:  # the plain pymunk path
+        joint.max_bias = max_bias
+        joint.max_force = max_force
+    else:
+        ptr = joint._constraint
+        _SET_MAX_BIAS(ptr, max_bias)
+        _SET_MAX_FORCE(ptr, max_force)
 
 
 def _same(a: float, b: float) -> bool:
@@ -61,20 +89,17 @@ class World:
         space.collision_slop = 0.005  # metres (the default 0.1 is meant for pixels)
         self.space = space
         static = space.static_body
-        self.wall_shapes: list[pymunk.Shape] = []
-        for b in layout.walls:
-            self.add_box(b)
+        self.wall_shapes: list[pymunk.Shape] = [self._box_shape(b) for b in layout.walls]
+        space.add(*self.wall_shapes)  # one call, the same shapes added in the same order
 
         self.robot = pymunk.Body(ROBOT_MASS, math.inf)
         self.robot.position = layout.robot
         rshape = pymunk.Circle(self.robot, ROBOT_R)
-        rshape.friction = 0.3
-        rshape.collision_type = _ROBOT
+        _shape_props(rshape, 0.3, _ROBOT)
         self.control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         self.control.position = layout.robot
         drive = pymunk.PivotJoint(self.control, self.robot, (0, 0), (0, 0))
-        drive.max_bias = 0.0
-        drive.max_force = DRIVE_FORCE
+        _joint_limits(drive, 0.0, DRIVE_FORCE)
         space.add(self.robot, rshape, self.control, drive)
 
         self.objects: list[pymunk.Body] = []
@@ -83,14 +108,11 @@ class World:
             body = pymunk.Body(OBJECT_MASS, pymunk.moment_for_circle(OBJECT_MASS, 0, OBJECT_R))
             body.position = p
             shape = pymunk.Circle(body, OBJECT_R)
-            shape.friction = 0.5
-            shape.collision_type = _OBJECT
+            _shape_props(shape, 0.5, _OBJECT)
             slide = pymunk.PivotJoint(static, body, (0, 0), (0, 0))
-            slide.max_bias = 0.0
-            slide.max_force = math.inf if i == layout.fixed else FLOOR_FRICTION
+            _joint_limits(slide, 0.0, math.inf if i == layout.fixed else FLOOR_FRICTION)
             spin = pymunk.GearJoint(static, body, 0.0, 1.0)
-            spin.max_bias = 0.0
-            spin.max_force = math.inf if i == layout.fixed else 0.2
+            _joint_limits(spin, 0.0, math.inf if i == layout.fixed else 0.2)
             if i == layout.fixed:  # bolted down and flush with the floor: driven over
                 shape.filter = _NOTHING
             space.add(body, shape, slide, spin)
@@ -111,12 +133,16 @@ class World:
 
     def add_box(self, b: Box) -> None:
         """Add a static wall box (also used when an obstacle appears)."""
-        x0, x1, y0, y1 = b.cx - b.hw, b.cx + b.hw, b.cy - b.hh, b.cy + b.hh
-        shape = pymunk.Poly(self.space.static_body, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
-        shape.friction = 0.3
-        shape.collision_type = _WALL
+        shape = self._box_shape(b)
         self.space.add(shape)
         self.wall_shapes.append(shape)
+
+    def _box_shape(self, b: Box) -> pymunk.Poly:
+        """A wall box's shape on the static body, not added yet."""
+        x0, x1, y0, y1 = b.cx - b.hw, b.cx + b.hw, b.cy - b.hh, b.cy + b.hh
+        shape = pymunk.Poly(self.space.static_body, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+        _shape_props(shape, 0.3, _WALL)
+        return shape
 
     def drive(self, vx: float, vy: float) -> None:
         """Command the robot's velocity (m/s) for the next steps (a command equal to the

@@ -28,8 +28,11 @@ try:  # pymunk's C functions: the per-period reads and writes without Vec2d obje
     from pymunk._chipmunk_cffi import lib as _cp
 
     _GET_POSITION = _cp.cpBodyGetPosition
+    _SET_POSITION = _cp.cpBodySetPosition
     _GET_VELOCITY = _cp.cpBodyGetVelocity
     _SET_VELOCITY = _cp.cpBodySetVelocity
+    _SET_FRICTION = _cp.cpShapeSetFriction
+    _SET_COLLISION_TYPE = _cp.cpShapeSetCollisionType
     _APPLY_IMPULSE = _cp.cpBodyApplyImpulseAtLocalPoint
     _EACH_ARBITER = _cp.cpBodyEachArbiter
     _GET_NORMAL = _cp.cpArbiterGetNormal
@@ -73,7 +76,11 @@ class Enemy:
         self.speed = speed
         self.direction = direction
         self.alive = True
-        self.x, self.y = body.position
+        if FAST:
+            pos = _GET_POSITION(self.ptr)
+            self.x, self.y = pos.x, pos.y
+        else:  # the plain pymunk path
+            self.x, self.y = body.position
         self.uid = -1  #: spawn order in the episode (snapshots name enemies by it)
 
 
@@ -184,7 +191,10 @@ class World:
         shapes = []
         for x0, y0, x1, y1 in _merged(level):
             box = pymunk.Poly(static, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
-            box.friction = 0.0
+            if FAST:  # pymunk's friction setter is this C call
+                _SET_FRICTION(box._shape, 0.0)
+            else:  # the plain pymunk path
+                box.friction = 0.0
             shapes.append(box)
         wall = pymunk.Segment(static, (0.0, -5.0), (0.0, level.height + 20.0), 0.0)
         wall.friction = 0.0
@@ -266,11 +276,20 @@ class World:
         while pending and pending[0].col < horizon:
             spec = pending.pop(0)
             body = pymunk.Body(1.0, math.inf)
-            body.position = (spec.col + 0.5, spec.row + es / 2 + 0.001)
-            shape = pymunk.Poly.create_box(body, (es - 0.1, es - 0.1), radius=0.05)
-            shape.friction = 0.0
-            shape.collision_type = ENEMY_TYPE
-            body.velocity = (spec.direction * spec.speed, 0.0)
+            position = (spec.col + 0.5, spec.row + es / 2 + 0.001)
+            velocity = (spec.direction * spec.speed, 0.0)
+            if FAST:  # pymunk's property setters are these C calls (and an assert)
+                _SET_POSITION(body._body, position)
+                shape = pymunk.Poly.create_box(body, (es - 0.1, es - 0.1), radius=0.05)
+                _SET_FRICTION(shape._shape, 0.0)
+                _SET_COLLISION_TYPE(shape._shape, ENEMY_TYPE)
+                _SET_VELOCITY(body._body, velocity)
+            else:  # the plain pymunk path
+                body.position = position
+                shape = pymunk.Poly.create_box(body, (es - 0.1, es - 0.1), radius=0.05)
+                shape.friction = 0.0
+                shape.collision_type = ENEMY_TYPE
+                body.velocity = velocity
             self.space.add(body, shape)
             enemy = Enemy(body, shape, spec.speed, spec.direction)
             enemy.uid = self._spawned
