@@ -380,6 +380,22 @@ def report(
     return StudyResult(out, rows, summary, files)
 
 
+def check_reference(reference: Node, spec: RunSpec, overrides: Sequence[str]) -> None:
+    """Raise ValueError, before any run, when the reference tree cannot play in the env it is
+    scored in (the first config's): a leaf that env does not have."""
+    from evobt.bt.nodes import leaf_names
+    from evobt.evo.config import load_config
+
+    names = set(build_env(load_config(spec.config, list(overrides))).vocabulary().names)
+    missing = sorted({n for n in leaf_names(reference) if n not in names})
+    if missing:
+        raise ValueError(
+            f"--reference: leaf {missing[0]!r} (of {len(missing)} unknown) is not in the "
+            f"vocabulary of {spec.config}'s environment, where the reference is scored; "
+            "give a tree of that environment's leaves, or no --reference"
+        )
+
+
 def run_study(
     configs: Sequence[str | Path],
     seeds: int,
@@ -396,6 +412,8 @@ def run_study(
     (held-out success of each run's best tree on ``success_episodes`` episodes, and of the
     ``reference`` tree)."""
     specs = plan_study(configs, seeds, out_dir, overrides)
+    if reference is not None and success_episodes and specs:
+        check_reference(reference, specs[0], overrides)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     (out / "study.json").write_text(

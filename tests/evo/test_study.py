@@ -124,3 +124,13 @@ def test_zero_seeds_is_refused(tmp_path):
     with pytest.raises(SystemExit) as e:
         main(["study", "a.toml", "--seeds", "0"])
     assert e.value.code == 2
+
+
+def test_a_reference_tree_of_another_env_is_refused_before_any_run(tmp_path, capsys):
+    cfg = write_config(tmp_path, "ref")
+    out = tmp_path / "s"
+    args = ["study", str(cfg), "--seeds", "1", "--out", str(out), "--success-episodes", "2"]
+    assert main([*args, "--reference", "(-> enemy_in_cell_13 move)"]) == 2
+    err = capsys.readouterr().err
+    assert "--reference: leaf 'enemy_in_cell_13'" in err and "Traceback" not in err
+    assert not (out / "ref").exists()  # refused before the runs, not after them
