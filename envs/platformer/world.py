@@ -332,29 +332,13 @@ class World:
         self.physics_steps += self.steps_per_tick
         self.time += t
         self.ticks += 1
-        if self._stomped:
-            for e in self._stomped:
-                self._remove_enemy(e)
-            self._stomped.clear()
-        if self.enemies:
-            self._walk_enemies(t)
+        self._after_steps(t)
         pos = _GET_POSITION(ptr)
         x = pos.x
         y = pos.y
         self.px = x
         self.py = y
-        if self.fireballs:
-            self._move_fireballs(t)
-        if x > self.max_x:
-            self.max_x = x
-        if y < FALL_LIMIT:
-            self.dead = True
-            self.fell = True
-        if x >= self.flag_x and not self.dead:
-            self.completed = True
-        pending = self.pending
-        if pending and pending[0].col < x + SPAWN_AHEAD:
-            self._spawn_enemies()
+        self._after_move(x, y, t)
         self.on_ground = self.wall_left = self.wall_right = False
         _EACH_ARBITER(ptr, _touch_c, self._handle)
 
