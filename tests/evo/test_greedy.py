@@ -303,3 +303,30 @@ def test_last_rule_also_inserts_each_new_rule_just_before_the_default():
     assert "(? (-> (not c3) a1) (-> c1 a1) a2)" in plain & both
     # every literal and action once more, but (-> c1 a1) twice is one list at either end
     assert len(both - plain) == 3 * 2 * 2 - 1
+
+
+def test_the_champion_sees_a_stuck_steps_trees_before_a_restart_replaces_them():
+    over = greedy(
+        population__size=4,
+        seed=1,
+        learner__restarts=True,
+        learner__patience=1,
+        evaluation__validation_episodes=2,
+    )
+    evo = Evolution(toy_config(**over), None, progress=False)
+    calls = []
+    champion, breed = evo._update_champion, evo._breed_first
+
+    def spy_champion(population=None):
+        calls.append("step" if population is not None else "record")
+        return champion(population)
+
+    def spy_breed():
+        calls.append("breed")
+        return breed()
+
+    evo._update_champion, evo._breed_first = spy_champion, spy_breed
+    evo.run(6)
+    restarts = [i for i, c in enumerate(calls) if c == "breed" and i > 0]
+    assert restarts  # the run restarted at least once
+    assert all(calls[i - 1] == "step" for i in restarts)
