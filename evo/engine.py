@@ -359,55 +359,9 @@ class Evolution:
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
-        parents = []
-        behaviours = set()  # trees that score alike on every training episode play alike
-        for ind in tools.selBest(self.population, len(self.population)):
-            key = tuple(ind.cases)
-            if key not in behaviours:
-                behaviours.add(key)
-                parents.append(ind)
-            if len(parents) == lc.beam:
-                break
-        beam = []
-        for p in parents:
-            c = self.cls(p)
-            c.fitness.values, c.cases, c.task_fitness = p.fitness.values, p.cases, p.task_fitness
-            beam.append(c)
-        # the neighbours' flat form: genomes nest Fallbacks of more than four children
-        seen = {to_text(join(*split(to_tree(p)))) for p in beam}
-        candidates = []
-        for p in beam:
-            for tree in neighbours(
-                to_tree(p),
-                self.vocabulary,
-                max_rules=lc.max_rules,
-                last_rule=lc.last_rule,
-                max_conditions=lc.max_conditions,
-                inverter=self.var.inverter,
-            ):
-                text = to_text(tree)
-                if text in seen:
-                    continue
-                seen.add(text)
-                genome = self.cls(self.var.genome(tree))
-                if genome_ok(genome, self.vocabulary, self.limits):
-                    candidates.append(genome)
+        beam = self._beam(lc.beam)
         seeds = self.train_seeds(g)
-        evals = hits = episodes = 0
-        if lc.screen_episodes and len(candidates) > lc.screen_keep:
-            screen = seeds[: lc.screen_episodes]
-            trees = [to_tree(c) for c in candidates]
-            with progress_bar(len(trees), f"screen {g}", self.progress, None) as bar:
-                results, evals, hits = evaluate_trees(
-                    trees, screen, self.env_spec, self.backend, self.cache, bar.update
-                )
-            self.total_evaluations += evals
-            episodes += evals * len(screen)
-            cost = self.conf.selection.parsimony
-            score = [r.fitness - cost * len(c) for r, c in zip(results, candidates, strict=True)]
-            # sorted is stable: ties keep the neighbours' order
-            order = sorted(range(len(candidates)), key=lambda i: -score[i])
-            candidates = [candidates[i] for i in sorted(order[: lc.screen_keep])]
+        candidates, evals, hits, episodes = self._screen(self._greedy_candidates(beam), seeds, g)
         nxt = beam + candidates
         if self.conf.evaluation.seed_policy == "rotate":
             for ind in beam:  # new seeds: the beam is measured again, on the same footing
@@ -432,6 +386,74 @@ class Evolution:
         self._climb_now = climb
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start, episodes=episodes)
+
+    def _beam(self, width: int) -> list[Any]:
+        """Copies of the ``width`` best trees of distinct behaviours (trees that score alike on
+        every training episode play alike), their scores kept."""
+        beam: list[Any] = []
+        behaviours = set()
+        for ind in tools.selBest(self.population, len(self.population)):
+            key = tuple(ind.cases)
+            if key in behaviours:
+                continue
+            behaviours.add(key)
+            c = self.cls(ind)
+            c.fitness.values, c.cases, c.task_fitness = (
+                ind.fitness.values,
+                ind.cases,
+                ind.task_fitness,
+            )
+            beam.append(c)
+            if len(beam) == width:
+                break
+        return beam
+
+    def _greedy_candidates(self, beam: list[Any]) -> list[Any]:
+        """Every neighbour of the beam's trees, once, not a beam tree, within the limits."""
+        lc = self.conf.learner
+        # the neighbours' flat form: genomes nest Fallbacks of more than four children
+        seen = {to_text(join(*split(to_tree(p)))) for p in beam}
+        candidates = []
+        for p in beam:
+            for tree in neighbours(
+                to_tree(p),
+                self.vocabulary,
+                max_rules=lc.max_rules,
+                last_rule=lc.last_rule,
+                max_conditions=lc.max_conditions,
+                inverter=self.var.inverter,
+            ):
+                text = to_text(tree)
+                if text in seen:
+                    continue
+                seen.add(text)
+                genome = self.cls(self.var.genome(tree))
+                if genome_ok(genome, self.vocabulary, self.limits):
+                    candidates.append(genome)
+        return candidates
+
+    def _screen(
+        self, candidates: list[Any], seeds: list[int], g: int
+    ) -> tuple[list[Any], int, int, int]:
+        """The best ``screen_keep`` candidates by their objective on the first
+        ``screen_episodes`` of ``seeds``, in their order (all of them when screening is off
+        or they are few); returns them with the evaluations, cache hits and episodes spent."""
+        lc = self.conf.learner
+        if not lc.screen_episodes or len(candidates) <= lc.screen_keep:
+            return candidates, 0, 0, 0
+        screen = seeds[: lc.screen_episodes]
+        trees = [to_tree(c) for c in candidates]
+        with progress_bar(len(trees), f"screen {g}", self.progress, None) as bar:
+            results, evals, hits = evaluate_trees(
+                trees, screen, self.env_spec, self.backend, self.cache, bar.update
+            )
+        self.total_evaluations += evals
+        cost = self.conf.selection.parsimony
+        score = [r.fitness - cost * len(c) for r, c in zip(results, candidates, strict=True)]
+        # sorted is stable: ties keep the neighbours' order
+        order = sorted(range(len(candidates)), key=lambda i: -score[i])
+        kept = [candidates[i] for i in sorted(order[: lc.screen_keep])]
+        return kept, evals, hits, evals * len(screen)
 
     def _climb(self) -> int:
         """The greedy climb the last logged step belongs to (0 before any restart)."""
