@@ -84,7 +84,15 @@ def config_digest(cfg: Mapping[str, Any]) -> str:
 _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("variation", "guard_search"), 0),
     (("learner",), None),
+    (("learner", "refine"), False),
+    (("variation", "mutation_weights", "refine"), 0.0),
 )
+
+
+def _table(cfg: dict[str, Any], parents: list[str]) -> dict[str, Any]:
+    for p in parents:
+        cfg = cfg.get(p, {})
+    return cfg
 
 
 def config_digests(cfg: Mapping[str, Any]) -> set[str]:
@@ -95,15 +103,15 @@ def config_digests(cfg: Mapping[str, Any]) -> set[str]:
 
     out = {config_digest(cfg)}
     older = copy.deepcopy(dict(cfg))
+    then = defaults()  # the defaults as they were, keys popped as from ``older``
     for path, old in reversed(_LATER_KEYS):
         *parents, last = path
-        table = older
-        for p in parents:
-            table = table.get(p, {})
-        value = defaults()[last] if old is None else old
+        table, base = _table(older, parents), _table(then, parents)
+        value = base.get(last) if old is None else old
         if table.get(last, value) != value:
             break
         table.pop(last, None)
+        base.pop(last, None)
         out.add(config_digest(older))
     return out
 

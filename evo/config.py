@@ -117,6 +117,11 @@ SCHEMA: dict[str, Any] = {
             False,
             "true or false (greedy: new rules also go just before the default, not only in front)",
         ),
+        "refine": Key(
+            bool,
+            False,
+            "true or false (greedy: also split a rule in two, 'a only when lit, else b')",
+        ),
         "max_conditions": Key(
             int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
         ),

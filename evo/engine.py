@@ -420,6 +420,7 @@ class Evolution:
                 self.vocabulary,
                 max_rules=lc.max_rules,
                 last_rule=lc.last_rule,
+                refine=lc.refine,
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,
             ):

@@ -11,7 +11,12 @@ tries every tree one edit away (:func:`neighbours`):
 * one more literal in front of a rule's action; one literal dropped from a rule of two or
   more (a rule of one literal goes only as a whole);
 * another action for a rule, or an action for the default (whatever the default was);
-* a rule removed.
+* a rule removed;
+* with ``refine``, a rule split in two: ``(-> lits a)`` becomes ``(-> lits lit a)`` followed
+  by ``(-> lits b)`` ("a only when lit, else b"), and so does the default action ``a``
+  (``(-> lit a)``, then the default ``b``). The platformer's "jump where the jump lands
+  safely, else walk on" is one such edit from "jump at every obstacle"; as two edits the
+  first (the guard alone) scores worse.
 
 The engine (:mod:`evobt.evo.engine`) keeps the ``beam`` best trees of each step and tries all
 their neighbours in the next, so a first choice that only looks best (a standing jump
@@ -83,6 +88,7 @@ def _edits(
     max_conditions: int,
     inverter: bool,
     last_rule: bool,
+    refine: bool = False,
 ) -> Iterator[Node]:
     rules, default = split(tree)
     signs = (False, True) if inverter else (False,)
@@ -117,6 +123,37 @@ def _edits(
     for a in actions:  # any default (a random tree's, too) may become an action
         if default != Leaf(a):
             yield join(rules, Leaf(a))
+    if refine and len(rules) < max_rules:
+        yield from _refinements(rules, default, vocabulary, literals, max_conditions)
+
+
+def _refinements(
+    rules: tuple[Node, ...],
+    default: Node,
+    vocabulary: Vocabulary,
+    literals: list[tuple[str, bool]],
+    max_conditions: int,
+) -> Iterator[Node]:
+    """Each rule, and an action default, split into "a only when lit" and "else b"."""
+    actions = vocabulary.actions
+    for i, rule in enumerate((*rules, default)):
+        parts = rule_parts(rule, vocabulary)
+        if parts is None or len(parts[0]) >= max_conditions:
+            continue
+        lits, action = parts
+        used = {c for c, _neg in lits}
+        before, after = rules[:i], rules[i + 1 :]
+        for lit in literals:
+            if lit[0] in used:
+                continue
+            narrow = make_rule((*lits, lit), action)
+            for b in actions:
+                if b == action:
+                    continue
+                if i == len(rules):  # the default: (-> lit a), then b as the default
+                    yield join((*rules, narrow), Leaf(b))
+                else:
+                    yield join((*before, narrow, make_rule(lits, b), *after), default)
 
 
 def neighbours(
@@ -127,14 +164,16 @@ def neighbours(
     max_conditions: int,
     inverter: bool = True,
     last_rule: bool = False,
+    refine: bool = False,
 ) -> list[Node]:
     """Every tree one edit away from ``tree`` (module docstring), each once, in a fixed order
     (rule insertions first), without ``tree`` itself. ``max_rules`` bounds the rules in front
     of the default, ``max_conditions`` the literals of a rule; ``inverter`` offers ``(not c)``;
-    ``last_rule`` also inserts each new rule just before the default (an "otherwise, if")."""
+    ``last_rule`` also inserts each new rule just before the default (an "otherwise, if");
+    ``refine`` adds the rule splits (last in the order)."""
     seen = {to_text(tree)}
     out = []
-    for t in _edits(tree, vocabulary, max_rules, max_conditions, inverter, last_rule):
+    for t in _edits(tree, vocabulary, max_rules, max_conditions, inverter, last_rule, refine):
         text = to_text(t)
         if text not in seen:
             seen.add(text)

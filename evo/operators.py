@@ -13,7 +13,9 @@ power-supply pattern: GP cannot build such a guard one node at a time when its p
 score worse), ``sibling_swap`` (order is what a BT
 means: swapping two children changes priorities without changing content), ``insert_child`` and
 ``delete_child`` (change a composite's arity, which fixed-arity DEAP primitives cannot), and
-``hoist`` (replace a subtree by one of its own subtrees: fights bloat).
+``hoist`` (replace a subtree by one of its own subtrees: fights bloat); ``insert_rule`` and
+``refine`` (off unless weighted: a condition-action rule into a Fallback; an action made
+conditional with another action behind it).
 
 Validity (:func:`is_valid`): the tree has at least one action, and no Sequence ends with a
 condition (it could never act after its last check: useless, as the GP literature notes).
@@ -239,6 +241,28 @@ class Variation:
         kids.insert(self.rng.randrange(len(kids)), rule)  # never after the last child
         return replace_at(tree, i, nodes[i].with_children(tuple(kids)))
 
+    def _refine(self, tree: Node) -> Node | None:
+        """Make a random action ``A`` conditional, with another action behind it:
+        ``A`` becomes ``(? (-> c A) B)`` (``c`` possibly inverted, ``B`` another action):
+        "do A only when c, else B". The step from "jump at every obstacle" to "jump where
+        the jump lands safely, else walk on", which takes two edits one node at a time, the
+        first of them worse alone (the platformer's guarded jump without its fallback)."""
+        conditions, actions = self.vocabulary.conditions, self.vocabulary.actions
+        spots = [
+            i
+            for i, n in enumerate(subtrees(tree))
+            if isinstance(n, Leaf) and n.name in actions
+        ]
+        if not conditions or len(actions) < 2 or not spots:
+            return None
+        i = self.rng.choice(spots)
+        action = subtrees(tree)[i]
+        cond: Node = Leaf(self.rng.choice(conditions))
+        if self.inverter and self.rng.random() < 0.5:
+            cond = Inverter(cond)
+        other = Leaf(self.rng.choice([a for a in actions if a != action.name]))
+        return replace_at(tree, i, Fallback((Sequence((cond, action)), other)))
+
     def _insert_child(self, tree: Node) -> Node | None:
         spots = [
             i
@@ -319,10 +343,11 @@ MUTATIONS: dict[str, Callable[[Variation], Mutation]] = {
     "hoist": lambda v: v.tree_op(partial(_hoist, rng=v.rng)),
     "plan_guard": lambda v: v.tree_op(v._plan_guard),
     "insert_rule": lambda v: v.tree_op(v._insert_rule),
+    "refine": lambda v: v.tree_op(v._refine),
 }
 #: operators that are off unless a config gives them a weight (added after configs existed,
 #: whose runs must stay as they were)
-OFF_BY_DEFAULT: tuple[str, ...] = ("insert_rule",)
+OFF_BY_DEFAULT: tuple[str, ...] = ("insert_rule", "refine")
 
 
 __all__ = ["MUTATIONS", "OFF_BY_DEFAULT", "Limits", "Variation", "genome_ok", "is_valid"]

@@ -198,6 +198,7 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
     part = run_toy(tmp_path, "part", generations=1)
     older = tomllib.loads((part / "config.toml").read_text())
     del older["learner"]  # what an older evobt wrote, and digested
+    del older["variation"]["mutation_weights"]["refine"]  # added later still
     (part / "config.toml").write_text(to_toml(older))
     state = load_checkpoint(part)
     state["config_sha256"] = config_digest(older)
@@ -205,6 +206,27 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
     Evolution.resume(part, progress=False).run(3)
     assert log_without_time(part) == log_without_time(whole)
     assert runfolder.read_log(part)[-1]["generation"] == 3
+
+
+@pytest.mark.parametrize("kind", ["gp", "greedy"])
+def test_a_run_started_before_the_refine_keys_existed_still_resumes(tmp_path, kind):
+    import tomllib
+
+    from evobt.evo.checkpoint import config_digest, save_checkpoint
+    from evobt.evo.config import to_toml
+
+    over = {} if kind == "gp" else greedy()
+    whole = run_toy(tmp_path, "whole", generations=3, **over)
+    part = run_toy(tmp_path, "part", generations=1, **over)
+    older = tomllib.loads((part / "config.toml").read_text())
+    del older["learner"]["refine"]  # what the evobt of the [learner] table wrote
+    del older["variation"]["mutation_weights"]["refine"]
+    (part / "config.toml").write_text(to_toml(older))
+    state = load_checkpoint(part)
+    state["config_sha256"] = config_digest(older)
+    save_checkpoint(part, state)
+    Evolution.resume(part, progress=False).run(3)
+    assert log_without_time(part) == log_without_time(whole)
 
 
 def test_a_stuck_greedy_run_restarts_from_a_new_population_and_keeps_its_champion():

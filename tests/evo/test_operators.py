@@ -162,12 +162,12 @@ def test_insert_rule_puts_a_tree_without_room_behind_the_new_rule():
     assert to_text(tree).startswith("(? (->") and to_text(tree.children[1]) == "(-> c1 a1)"
 
 
-def test_insert_rule_is_off_unless_a_config_weights_it():
+def test_insert_rule_and_refine_are_off_unless_a_config_weights_them():
     from evobt.evo.config import resolve
 
     weights = resolve({})["variation"]["mutation_weights"]
-    assert weights["insert_rule"] == 0.0
-    assert all(w == 1.0 for k, w in weights.items() if k != "insert_rule")
+    assert weights["insert_rule"] == 0.0 and weights["refine"] == 0.0
+    assert all(w == 1.0 for k, w in weights.items() if k not in ("insert_rule", "refine"))
 
 
 # -- pinned by mutation testing (docs/testing.md): each test kills a mutant that survived -----
