@@ -249,9 +249,7 @@ class Variation:
         first of them worse alone (the platformer's guarded jump without its fallback)."""
         conditions, actions = self.vocabulary.conditions, self.vocabulary.actions
         spots = [
-            i
-            for i, n in enumerate(subtrees(tree))
-            if isinstance(n, Leaf) and n.name in actions
+            i for i, n in enumerate(subtrees(tree)) if isinstance(n, Leaf) and n.name in actions
         ]
         if not conditions or len(actions) < 2 or not spots:
             return None

@@ -64,6 +64,26 @@ def test_nested_fallbacks_read_as_one_decision_list_as_genomes_nest_them():
     assert split(nested) == (rules, Leaf("a2"))
 
 
+def test_refine_splits_a_rule_or_the_default_into_a_guarded_action_and_another_behind_it():
+    tree = parse("(? (-> c1 a1) a2)")
+    plain = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3)))
+    got = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3, refine=True)))
+    assert plain < got
+    new = got - plain
+    assert "(? (-> c1 c2 a1) (-> c1 a2) a2)" in new  # a1 only when c2, else a2
+    assert "(? (-> c1 (not c3) a1) (-> c1 a2) a2)" in new
+    assert "(? (-> c1 a1) (-> c2 a2) a1)" in new  # the default a2 only when c2, else a1
+    assert all(len(split(parse(t))[0]) == 2 for t in new)
+    assert "(? (-> c1 c1 a1) (-> c1 a2) a2)" not in new  # a literal the rule has
+    # no room for one more rule, or for one more literal: no splits
+    assert set(texts(neighbours(tree, VOCAB, max_rules=1, max_conditions=3, refine=True))) == (
+        set(texts(neighbours(tree, VOCAB, max_rules=1, max_conditions=3)))
+    )
+    narrow = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=1, refine=True)))
+    assert "(? (-> c1 c2 a1) (-> c1 a2) a2)" not in narrow
+    assert "(? (-> c1 a1) (-> c2 a2) a1)" in narrow
+
+
 def test_a_rule_of_another_shape_is_kept_and_only_ever_removed():
     tree = parse("(? (-> (? c1 c2) a1) a2)")
     assert rule_parts(split(tree)[0][0], VOCAB) is None
@@ -90,9 +110,9 @@ decision_list = st.builds(
 
 
 @settings(max_examples=60, deadline=None)
-@given(decision_list)
-def test_every_neighbour_is_a_valid_tree_one_edit_away_and_listed_once(tree):
-    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3)
+@given(decision_list, st.booleans())
+def test_every_neighbour_is_a_valid_tree_one_edit_away_and_listed_once(tree, refine):
+    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3, refine=refine)
     assert len(set(texts(got))) == len(got)
     assert to_text(tree) not in texts(got)
     rules, _default = split(tree)

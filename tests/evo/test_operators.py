@@ -1,7 +1,7 @@
 import random
 
 from deap import creator
-from evobt.bt import Sequence, Vocabulary, parse, size, subtrees, to_text
+from evobt.bt import Fallback, Sequence, Vocabulary, parse, size, subtrees, to_text
 from evobt.bt import depth as tree_depth
 from evobt.evo.config import MUTATION_OPERATORS
 from evobt.evo.genome import from_tree, make_pset, to_tree
@@ -152,6 +152,33 @@ def test_insert_rule_adds_one_condition_action_pair_before_the_last_fallback_chi
                 to_text(act) in VOCAB.actions
                 and to_text(cond).strip("()").split()[-1] in VOCAB.conditions
             )
+
+
+def test_refine_makes_one_action_conditional_with_another_action_behind_it():
+    var = variation(7, {"refine": 1.0})
+    g = var.genome(parse("(-> c1 a1)"))
+    seen = set()
+    with deap_uses(var.rng):
+        for _ in range(40):
+            child, name = var.mutate(g)
+            tree = to_tree(child)
+            assert name == "refine"
+            c1, fb = tree.children
+            assert to_text(c1) == "c1" and isinstance(fb, Fallback)
+            seq, other = fb.children
+            cond, act = seq.children
+            assert to_text(act) == "a1" and to_text(other) != "a1"
+            assert to_text(other) in VOCAB.actions
+            seen.add(to_text(cond))
+    assert any(t.startswith("(not") for t in seen) and any(t in VOCAB.conditions for t in seen)
+
+
+def test_refine_needs_a_second_action_and_a_condition():
+    one = Vocabulary(["c1"], ["a1"])
+    var = Variation(
+        make_pset(one), one, LIMITS, creator.EvobtIndividual, {"refine": 1.0}, random.Random(0)
+    )
+    assert var._refine(parse("(-> c1 a1)")) is None
 
 
 def test_insert_rule_puts_a_tree_without_room_behind_the_new_rule():
