@@ -168,6 +168,22 @@ def _dumps(value: Any) -> str:
     return json.dumps(value, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
 
+def _check_keys(value: Any) -> None:
+    """Refuse a mapping key that is not a string anywhere in ``value``, as :func:`to_plain`
+    does (``json.dumps`` would quietly write an int key 3 as "3", read back as another key)."""
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, dict):
+            for k, item in v.items():
+                if not isinstance(k, str):
+                    raise TypeError(f"checkpoint keys must be strings, got {k!r}")
+                if isinstance(item, (dict, list, tuple)):
+                    stack.append(item)
+        elif isinstance(v, (list, tuple)):
+            stack.extend(item for item in v if isinstance(item, (dict, list, tuple)))
+
+
 def _state_text(state: Mapping[str, Any]) -> str:
     """The canonical text of ``state``: compact JSON with sorted keys, of what
     :func:`to_plain` makes of it. Each top-level entry goes through the C encoder directly
@@ -181,6 +197,8 @@ def _state_text(state: Mapping[str, Any]) -> str:
             text = _dumps(state[key])
         except (ValueError, TypeError):
             text = _dumps(to_plain(state[key]))
+        else:
+            _check_keys(state[key])
         parts.append(f"{json.dumps(key)}:{text}")
     return "{" + ",".join(parts) + "}"
 

@@ -40,6 +40,13 @@ def test_non_string_keys_and_non_plain_values_are_refused_naming_them():
         checkpoint_text({"x": object()})
 
 
+@pytest.mark.parametrize("value", [{1: 2.0}, [{"a": {3: "b"}}], ({"k": [{2: 1}]},)])
+def test_a_nested_key_that_is_not_text_is_refused_without_a_nan_too(value):
+    # plain JSON data takes the fast path, whose encoder would write the key 1 as "1"
+    with pytest.raises(TypeError, match="checkpoint keys must be strings, got [123]"):
+        checkpoint_text({"x": value})
+
+
 def _write_pickle(run_dir: Path, state: object) -> None:
     run_dir.mkdir(exist_ok=True)
     (run_dir / "checkpoint.pkl").write_bytes(pickle.dumps(state))
