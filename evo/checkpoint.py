@@ -24,9 +24,11 @@ import json
 import math
 import numbers
 import os
+import re
 import stat
 import tempfile
 from collections.abc import Mapping
+from itertools import repeat
 from pathlib import Path
 from typing import Any
 
@@ -164,6 +166,12 @@ def _no_constants(name: str) -> Any:
     raise ValueError(f"{name} is not JSON")
 
 
+_CONTAINERS = (dict, list, tuple)
+#: what ``json.dumps`` writes for a key that is an int, float, bool or None (or a string
+#: that looks like one, or such a string in a list: :func:`_check_keys` then tells)
+_KEY_LIKE_A_NUMBER = re.compile(r'[{,]"(?:-?[0-9]|true"|false"|null"|NaN"|-?Infinity")')
+
+
 def _dumps(value: Any) -> str:
     return json.dumps(value, sort_keys=True, separators=(",", ":"), allow_nan=False)
 
@@ -175,13 +183,15 @@ def _check_keys(value: Any) -> None:
     while stack:
         v = stack.pop()
         if isinstance(v, dict):
-            for k, item in v.items():
-                if not isinstance(k, str):
-                    raise TypeError(f"checkpoint keys must be strings, got {k!r}")
-                if isinstance(item, (dict, list, tuple)):
-                    stack.append(item)
-        elif isinstance(v, (list, tuple)):
-            stack.extend(item for item in v if isinstance(item, (dict, list, tuple)))
+            if not all(map(isinstance, v, repeat(str))):
+                k = next(k for k in v if not isinstance(k, str))
+                raise TypeError(f"checkpoint keys must be strings, got {k!r}")
+            items: Any = v.values()
+        else:
+            items = v
+        # the C-level scan first: most lists here are long lists of numbers
+        if any(map(isinstance, items, repeat(_CONTAINERS))):
+            stack.extend(i for i in items if isinstance(i, _CONTAINERS))
 
 
 def _state_text(state: Mapping[str, Any]) -> str:
@@ -198,7 +208,8 @@ def _state_text(state: Mapping[str, Any]) -> str:
         except (ValueError, TypeError):
             text = _dumps(to_plain(state[key]))
         else:
-            _check_keys(state[key])
+            if _KEY_LIKE_A_NUMBER.search(text):  # rare: then find out whether it was one
+                _check_keys(state[key])
         parts.append(f"{json.dumps(key)}:{text}")
     return "{" + ",".join(parts) + "}"
 

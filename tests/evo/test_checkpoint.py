@@ -47,6 +47,11 @@ def test_a_nested_key_that_is_not_text_is_refused_without_a_nan_too(value):
         checkpoint_text({"x": value})
 
 
+def test_text_keys_that_look_like_numbers_are_kept():
+    state = {"x": {"1": [1.5, {"true": "null"}], "-2": ["3", "NaN"]}}
+    assert parse_checkpoint(checkpoint_text(state)) == state
+
+
 def _write_pickle(run_dir: Path, state: object) -> None:
     run_dir.mkdir(exist_ok=True)
     (run_dir / "checkpoint.pkl").write_bytes(pickle.dumps(state))
