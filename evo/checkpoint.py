@@ -87,6 +87,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("variation", "guard_search"), 0),
     (("learner",), None),
     (("learner", "refine"), False),
+    (("learner", "restart_levels"), False),
     (("variation", "mutation_weights", "refine"), 0.0),
 )
 

@@ -139,6 +139,12 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=1000,
         ),
+        "restart_levels": Key(
+            bool,
+            False,
+            "true or false (greedy, with restarts and seed_policy 'by_seed': each new climb "
+            "trains on new levels, a block of its own)",
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -160,8 +166,8 @@ SCHEMA: dict[str, Any] = {
         "init": Key(
             str,
             "random",
-            "'random', 'rules' or 'seeded'",
-            choices=("random", "rules", "seeded"),
+            "'random', 'rules', 'seeded' or 'actions'",
+            choices=("random", "rules", "seeded", "actions"),
         ),
         "seeded_share": Key(float, 0.25, "a number between 0 and 1", minimum=0.0, maximum=1.0),
         "seed_trees": Key(
@@ -395,6 +401,15 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             "'by_seed' (with 'rotate' every step has new episodes to score, so none is stuck)"
         )
     greedy = learner["kind"] == "greedy"
+    if (
+        greedy
+        and learner["restart_levels"]
+        and not (learner["restarts"] and ev["seed_policy"] == "by_seed")
+    ):
+        raise ConfigError(
+            f"{source}: learner.restart_levels = true needs learner.restarts = true and "
+            "evaluation.seed_policy = 'by_seed' (it gives each new climb new training levels)"
+        )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(
             f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "

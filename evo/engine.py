@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from deap import creator, tools
-from evobt.bt.nodes import Node, size
+from evobt.bt.nodes import Leaf, Node, size
 from evobt.bt.text import parse, to_text
 from evobt.envs.base import BTEnv
 from evobt.evo.backends import Backend, make_backend
@@ -257,35 +257,48 @@ class Evolution:
 
     # -- generations ------------------------------------------------------------------------
 
-    def train_seeds(self, generation: int) -> list[int]:
+    def train_seeds(self, generation: int, climb: int | None = None) -> list[int]:
         """The training episode seeds of ``generation``: the same every generation with
         ``seed_policy = "fixed"``, new ones with ``"rotate"``, and with ``"by_seed"`` the same
-        every generation, a block of its own for each run seed (modulo the env's seed range)."""
+        every generation, a block of its own for each run seed (modulo the env's seed range).
+        With ``learner.restart_levels`` each greedy climb (``climb``, default: the one under
+        way) has a block of its own, 1000 blocks after the last climb's."""
         k = self.conf.evaluation.train_episodes
         policy = self.conf.evaluation.seed_policy
         if policy == "fixed":
             return self.env.seeds("train", k)
         blocks = max(1, self.env.seed_range // k)
         block = generation if policy == "rotate" else self.conf.seed % blocks
+        if policy == "by_seed" and self.conf.learner.restart_levels:
+            c = self._climb() if climb is None else climb
+            block = (self.conf.seed + 1000 * c) % blocks
         return self.env.seeds("train", k * (block + 1))[k * block :]
 
     def initial_population(self) -> list[Any]:
         """Generation 0, bred but not evaluated: the seed trees and their mutants (``init =
         "seeded"``), then ramped half-and-half random genomes, or random decision lists with
-        ``init = "rules"``. Reseeds the run's generator from the config, so every call gives
-        the same population."""
+        ``init = "rules"``; with ``init = "actions"`` each action alone (the empty decision
+        list, where the greedy learner of Colledanchise et al. starts), then random decision
+        lists up to ``population.size``. Reseeds the run's generator from the config, so every
+        call gives the same population."""
         with deap_uses(self.rng):
             self.rng.seed(self.conf.seed)
             return self._breed_first()
 
-    def _breed_first(self) -> list[Any]:
+    def _breed_first(self, restart: bool = False) -> list[Any]:
         """A first population drawn with the run's generator where it stands (a greedy
-        restart draws a new one)."""
+        restart draws a new one: with ``init = "actions"``, random decision lists only, as the
+        actions alone would climb the same way again)."""
         with deap_uses(self.rng):
             pop_cfg = self.conf.population
             n = pop_cfg.size
             population: list[Any] = []
-            if pop_cfg.init == "seeded":
+            init = "rules" if restart and pop_cfg.init == "actions" else pop_cfg.init
+            if init == "actions":
+                population.extend(
+                    self.cls(self.var.genome(Leaf(a))) for a in self.vocabulary.actions
+                )
+            if init == "seeded":
                 n_seeded = max(len(self.seed_trees), round(pop_cfg.seeded_share * n))
                 genomes = [self.var.genome(t) for t in self.seed_trees]
                 population.extend(self.cls(g) for g in genomes)
@@ -296,7 +309,7 @@ class Evolution:
                     population.append(g)
             lo, hi = pop_cfg.init_min_depth, pop_cfg.init_max_depth
             while len(population) < n:
-                if pop_cfg.init == "rules":
+                if init in ("rules", "actions"):
                     population.append(self.var.random_rules())
                 else:
                     population.append(self.var.random_genome(lo, hi))
@@ -378,8 +391,8 @@ class Evolution:
                 e4, h4 = self._update_champion(nxt)
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
-            nxt = self._breed_first()
-            e3, h3 = self._evaluate(nxt, g)
+            nxt = self._breed_first(restart=True)
+            e3, h3 = self._evaluate(nxt, g, climb=climb + 1)
             evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * len(seeds)
             climb += 1
         self.population = nxt
@@ -528,10 +541,12 @@ class Evolution:
                     off[i] = m
         return off
 
-    def _evaluate(self, population: list[Any], generation: int) -> tuple[int, int]:
+    def _evaluate(
+        self, population: list[Any], generation: int, climb: int | None = None
+    ) -> tuple[int, int]:
         todo = [ind for ind in population if not ind.fitness.valid]
         trees = [to_tree(ind) for ind in todo]
-        seeds = self.train_seeds(generation)
+        seeds = self.train_seeds(generation, climb)
         best = self.logbook[-1]["best_fitness"] if len(self.logbook) else None
         with progress_bar(
             len(trees), f"gen {generation}/{self.conf.generations}", self.progress, best

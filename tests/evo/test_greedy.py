@@ -229,7 +229,7 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
 
 
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
-def test_a_run_started_before_the_refine_keys_existed_still_resumes(tmp_path, kind):
+def test_a_run_started_before_refine_and_restart_levels_existed_still_resumes(tmp_path, kind):
     import tomllib
 
     from evobt.evo.checkpoint import config_digest, save_checkpoint
@@ -240,6 +240,7 @@ def test_a_run_started_before_the_refine_keys_existed_still_resumes(tmp_path, ki
     part = run_toy(tmp_path, "part", generations=1, **over)
     older = tomllib.loads((part / "config.toml").read_text())
     del older["learner"]["refine"]  # what the evobt of the [learner] table wrote
+    del older["learner"]["restart_levels"]
     del older["variation"]["mutation_weights"]["refine"]
     (part / "config.toml").write_text(to_toml(older))
     state = load_checkpoint(part)
@@ -260,6 +261,65 @@ def test_a_stuck_greedy_run_restarts_from_a_new_population_and_keeps_its_champio
     first = {to_text(to_tree(i)) for i in evo.initial_population()}
     assert {to_text(to_tree(i)) for i in evo.population} != first
     assert evo.champion[1] >= still.champion[1]
+
+
+def test_init_actions_starts_from_each_action_alone_then_random_decision_lists():
+    evo = Evolution(toy_config(**greedy(population__init="actions")), None, progress=False)
+    actions = list(evo.vocabulary.actions)
+    first = [to_text(to_tree(i)) for i in evo.initial_population()]
+    assert first[: len(actions)] == actions
+    assert len(first) == 16
+    for t in first[len(actions) :]:
+        assert rule_parts(split(parse(t))[0][0], evo.vocabulary) is not None  # a decision list
+
+
+def test_a_restart_after_init_actions_climbs_from_random_lists_not_the_actions_again():
+    over = greedy(population__size=4, population__init="actions", seed=2, learner__patience=1)
+    evo = Evolution(toy_config(**over, learner__restarts=True), None, progress=False)
+    evo.run(6)
+    assert evo.logbook[-1]["climb"] >= 1
+    restart = evo._breed_first(restart=True)
+    actions = set(evo.vocabulary.actions)
+    assert not any(to_text(to_tree(i)) in actions for i in restart)
+
+
+def test_with_restart_levels_each_climb_trains_on_a_block_of_levels_of_its_own(tmp_path):
+    over = greedy(
+        population__size=4,
+        population__init="actions",
+        seed=2,
+        learner__restarts=True,
+        learner__patience=1,
+        learner__restart_levels=True,
+        evaluation__seed_policy="by_seed",
+    )
+    evo = Evolution(toy_config(**over), None, progress=False)
+    evo.run(6)
+    climbs = sorted({r["climb"] for r in evo.logbook})
+    assert len(climbs) >= 2
+    blocks = [tuple(evo.train_seeds(6, c)) for c in climbs]
+    assert len(set(blocks)) == len(blocks)  # new levels for every climb
+    assert all(set(a).isdisjoint(b) for a, b in zip(blocks, blocks[1:], strict=False))
+    assert evo.train_seeds(6) == list(blocks[-1])  # the climb under way, from the log
+    plain = Evolution(toy_config(**{**over, "learner__restart_levels": False}), None)
+    assert plain.train_seeds(6, 1) == plain.train_seeds(6, 0)
+    # the run resumes like left alone, levels and all
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+
+
+@pytest.mark.parametrize(
+    "over",
+    [
+        {"learner__restart_levels": True, "evaluation__seed_policy": "by_seed"},
+        {"learner__restart_levels": True, "learner__restarts": True},
+    ],
+)
+def test_restart_levels_need_restarts_and_by_seed_levels(over):
+    with pytest.raises(ConfigError, match="learner.restart_levels = true needs"):
+        toy_config(**greedy(**over))
 
 
 def test_restarts_refuse_rotating_seeds():
@@ -363,9 +423,9 @@ def test_the_champion_sees_a_stuck_steps_trees_before_a_restart_replaces_them():
         calls.append("step" if population is not None else "record")
         return champion(population)
 
-    def spy_breed():
+    def spy_breed(**kw):
         calls.append("breed")
-        return breed()
+        return breed(**kw)
 
     evo._update_champion, evo._breed_first = spy_champion, spy_breed
     evo.run(6)
