@@ -288,12 +288,15 @@ class Evolution:
     def _breed_first(self, restart: bool = False) -> list[Any]:
         """A first population drawn with the run's generator where it stands (a greedy
         restart draws a new one: with ``init = "actions"``, random decision lists only, as the
-        actions alone would climb the same way again)."""
+        actions alone would climb the same way again; with ``learner.restart_levels`` the
+        actions again, as the new climb's levels differ)."""
         with deap_uses(self.rng):
             pop_cfg = self.conf.population
             n = pop_cfg.size
             population: list[Any] = []
-            init = "rules" if restart and pop_cfg.init == "actions" else pop_cfg.init
+            init = pop_cfg.init
+            if restart and init == "actions" and not self.conf.learner.restart_levels:
+                init = "rules"
             if init == "actions":
                 population.extend(
                     self.cls(self.var.genome(Leaf(a))) for a in self.vocabulary.actions

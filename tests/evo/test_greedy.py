@@ -301,6 +301,8 @@ def test_with_restart_levels_each_climb_trains_on_a_block_of_levels_of_its_own(t
     assert len(set(blocks)) == len(blocks)  # new levels for every climb
     assert all(set(a).isdisjoint(b) for a, b in zip(blocks, blocks[1:], strict=False))
     assert evo.train_seeds(6) == list(blocks[-1])  # the climb under way, from the log
+    actions = [to_text(to_tree(i)) for i in evo._breed_first(restart=True)][:4]
+    assert actions == list(evo.vocabulary.actions)[:4]  # new levels: the actions climb again
     plain = Evolution(toy_config(**{**over, "learner__restart_levels": False}), None)
     assert plain.train_seeds(6, 1) == plain.train_seeds(6, 0)
     # the run resumes like left alone, levels and all
