@@ -159,8 +159,7 @@ REFERENCES: dict[str, Reference] = {
         path="platformer_greedy_study",
         commands=(
             ("study", "experiments/platformer_greedy.toml", "--seeds", "10", "--workers", "2")
-            + ("--set", "name=platformer")
-            + ("--threshold", "2500", "--reference", "experiments/platformer_example.bt")
+            + ("--set", "name=platformer", "--threshold", "2500")  # no --reference: field 3
             + ("--out", "{out}", "-q"),
         ),
         cost="about 80 min on 2 cores",

@@ -30,6 +30,20 @@ def test_every_entry_names_a_committed_result_and_valid_commands(name):
         build_parser().parse_args(cmd)  # exits on a wrong command line
 
 
+@pytest.mark.parametrize("name", list(rep.REFERENCES))
+def test_a_study_entrys_reference_tree_plays_in_its_configs_environment(name):
+    # evobt study refuses, before any run, a --reference with leaves the env lacks
+    from evobt.bt import load
+    from evobt.evo.analysis.study import RunSpec, check_reference
+
+    for cmd in rep.commands(rep.REFERENCES[name], Path("/tmp/x")):
+        args = build_parser().parse_args(cmd)
+        if cmd[0] != "study" or not getattr(args, "reference", None):
+            continue
+        spec = RunSpec(str(ROOT / args.configs[0]), (), "/tmp/x", "x", 1)
+        check_reference(load(ROOT / args.reference), spec, args.set or [])
+
+
 def test_the_default_folder_is_new_and_outside_the_reference(tmp_path):
     (tmp_path / "quickstart").mkdir()
     assert rep.new_folder("quickstart", tmp_path) == tmp_path / "quickstart-2"
