@@ -27,7 +27,7 @@ import os
 import re
 import stat
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from itertools import repeat
 from pathlib import Path
 from typing import Any
@@ -195,6 +195,29 @@ def _check_keys(value: Any) -> None:
             stack.extend(i for i in items if isinstance(i, _CONTAINERS))
 
 
+class JsonText(str):
+    """A state entry already in its canonical text (:func:`json_text`, :func:`json_list`):
+    written as it is. An engine keeps the text of what does not change between checkpoints
+    (the evaluation cache, which only grows) instead of encoding it again every generation."""
+
+
+def json_text(value: Any) -> JsonText:
+    """The canonical JSON text of ``value``, as :func:`checkpoint_text` writes it."""
+    try:
+        text = _dumps(value)
+    except (ValueError, TypeError):
+        return JsonText(_dumps(to_plain(value)))
+    if _KEY_LIKE_A_NUMBER.search(text):  # rare: then find out whether it was one
+        _check_keys(value)
+    return JsonText(text)
+
+
+def json_list(item_texts: Sequence[str]) -> JsonText:
+    """The canonical text of a list whose items' texts (:func:`json_text`) are given: the same
+    as ``json_text`` of the list itself."""
+    return JsonText("[" + ",".join(item_texts) + "]")
+
+
 def _state_text(state: Mapping[str, Any]) -> str:
     """The canonical text of ``state``: compact JSON with sorted keys, of what
     :func:`to_plain` makes of it. Each top-level entry goes through the C encoder directly
@@ -204,13 +227,8 @@ def _state_text(state: Mapping[str, Any]) -> str:
     for key in sorted(state):
         if not isinstance(key, str):
             raise TypeError(f"checkpoint keys must be strings, got {key!r}")
-        try:
-            text = _dumps(state[key])
-        except (ValueError, TypeError):
-            text = _dumps(to_plain(state[key]))
-        else:
-            if _KEY_LIKE_A_NUMBER.search(text):  # rare: then find out whether it was one
-                _check_keys(state[key])
+        value = state[key]
+        text = value if isinstance(value, JsonText) else json_text(value)
         parts.append(f"{json.dumps(key)}:{text}")
     return "{" + ",".join(parts) + "}"
 

@@ -19,6 +19,7 @@ import random
 import statistics
 import time
 from collections.abc import Callable
+from itertools import islice
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +28,15 @@ from evobt.bt.nodes import Leaf, Node, size
 from evobt.bt.text import parse, to_text
 from evobt.envs.base import BTEnv
 from evobt.evo.backends import Backend, make_backend
-from evobt.evo.checkpoint import CHECKPOINT, CheckpointError, config_digest, config_digests
+from evobt.evo.checkpoint import (
+    CHECKPOINT,
+    CheckpointError,
+    JsonText,
+    config_digest,
+    config_digests,
+    json_list,
+    json_text,
+)
 from evobt.evo.config import ConfigError, env_options, typed
 from evobt.evo.evaluation import (
     EnvSpec,
@@ -120,6 +129,8 @@ class Evolution:
         self.progress = progress
         self.echo = echo or (lambda _msg: None)
         self.cache = FitnessCache()
+        # (the cache they are of, the checkpoint texts of its first entries): _cache_text
+        self._cache_texts: tuple[FitnessCache | None, list[str]] = (None, [])
         self.logbook = tools.Logbook()
         self.logbook.header = self._log_fields()
         self.hof = tools.HallOfFame(conf.selection.hall_of_fame, similar=_same_tree)
@@ -722,10 +733,7 @@ class Evolution:
             "hall_of_fame": pack(list(self.hof)),
             "pareto": pack(list(self.pareto)) if self.pareto is not None else None,
             "logbook": list(self.logbook),
-            "cache": [
-                [text, list(seeds), result_to_plain(res)]
-                for (text, seeds), res in self.cache.entries.items()
-            ],
+            "cache": self._cache_text(),
             "cache_counts": (self.cache.hits, self.cache.misses),
             "total_evaluations": self.total_evaluations,
             "wall_seconds": self.wall_seconds,
@@ -735,6 +743,18 @@ class Evolution:
             "python_random": self.rng.getstate(),
             "config_sha256": config_digest(self.cfg),
         }
+
+    def _cache_text(self) -> JsonText:
+        """The checkpoint text of the cache: the entries' texts are kept, so that only the
+        entries new since the last checkpoint are encoded (the cache only grows, in order)."""
+        of, texts = self._cache_texts
+        entries = self.cache.entries
+        if of is not self.cache or len(texts) > len(entries):  # another cache: start again
+            texts = []
+            self._cache_texts = (self.cache, texts)
+        for (text, seeds), res in islice(entries.items(), len(texts), None):
+            texts.append(json_text([text, list(seeds), result_to_plain(res)]))
+        return json_list(texts)
 
     def _restore(self, state: dict[str, Any]) -> None:
         def unpack(items: list[tuple[Any, ...]]) -> list[Any]:

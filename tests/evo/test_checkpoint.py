@@ -16,6 +16,8 @@ from evobt.evo.checkpoint import (
     parse_checkpoint,
 )
 from evobt.evo.evaluation import EvalResult, result_to_plain
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 INTACT = "the run folder's other files are intact, but this run cannot be resumed from it"
 
@@ -45,6 +47,22 @@ def test_a_nested_key_that_is_not_text_is_refused_without_a_nan_too(value):
     # plain JSON data takes the fast path, whose encoder would write the key 1 as "1"
     with pytest.raises(TypeError, match="checkpoint keys must be strings, got [123]"):
         checkpoint_text({"x": value})
+
+
+plain = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=5),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=3), inner),
+    max_leaves=12,
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(plain, max_size=6))
+def test_a_list_written_from_its_items_texts_is_the_list_written_whole(items):
+    from evobt.evo.checkpoint import json_list, json_text
+
+    whole = checkpoint_text({"cache": items})
+    assert checkpoint_text({"cache": json_list([json_text(i) for i in items])}) == whole
 
 
 def test_text_keys_that_look_like_numbers_are_kept():
@@ -222,3 +240,19 @@ def test_write_atomic_makes_shared_readable_files_and_cleans_up_after_a_failed_r
         write_atomic(target, "new")
     assert [p.name for p in tmp_path.iterdir()] == ["checkpoint.json"]  # no temp file left
     assert target.read_text() == "old"
+
+
+def test_a_run_writes_its_cache_from_kept_texts_exactly_as_encoded_whole(tmp_path):
+    from evobt.evo.engine import Evolution
+
+    from .helpers import run_toy
+
+    run = run_toy(tmp_path, "run", generations=2)
+    text = (run / "checkpoint.json").read_text()
+    state = parse_checkpoint(text)
+    assert text == checkpoint_text(state)  # the kept texts are the canonical encoding
+    evo = Evolution.resume(run, progress=False)  # a new cache object, texts made anew
+    evo.run(4)
+    again = load_checkpoint(run)
+    assert len(again["cache"]) == len(evo.cache.entries) > len(state["cache"])
+    assert again["cache"][: len(state["cache"])] == state["cache"]
