@@ -94,7 +94,8 @@ def retry(difficulty: int, seeds: list[int], options: LookaheadOptions, cache: P
 def evolved(
     folders: list[Path], episodes: int
 ) -> dict[tuple[str, int], list[tuple[SuccessRate, int]]]:
-    """(initial population: random or seeded, or "greedy" for the greedy learner, plus
+    """(initial population: random or seeded, or "greedy" for the greedy learner, or
+    "greedy-actions" for it from the actions alone (``init = "actions"``), plus
     "+predictive" when the env offered the predictive conditions; difficulty) -> the held-out
     success and the generations of each run's best tree."""
     groups: dict[tuple[str, int], list[tuple[SuccessRate, int]]] = {}
@@ -110,7 +111,7 @@ def evolved(
             rate = heldout_success(env, load(folder.path / "best.bt", env.vocabulary()), episodes)
             init = cfg["population"]["init"]
             if cfg.get("learner", {}).get("kind", "gp") == "greedy":
-                init = "greedy"
+                init = "greedy-actions" if init == "actions" else "greedy"
             if cfg["env"].get("predictive", False):
                 init += "+predictive"
             key = (init, int(cfg["env"].get("difficulty", 2)))
@@ -125,6 +126,8 @@ LABELS = {
     "seeded+predictive": "evolved from the example, predictive (pooled [Wilson 95 %])",
     "greedy": "greedy learner (pooled [Wilson 95 %])",
     "greedy+predictive": "greedy learner, predictive (pooled [Wilson 95 %])",
+    "greedy-actions+predictive": "greedy learner from the actions, predictive "
+    "(pooled [Wilson 95 %])",
 }
 
 
