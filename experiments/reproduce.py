@@ -144,10 +144,11 @@ REFERENCES: dict[str, Reference] = {
     ),
     "fetch_regions": _regions(),
     "platformer_study": Reference(
-        about="platformer from random trees: experiments/platformer.toml, 10 seeds",
+        about="platformer, GP from random trees: experiments/platformer_gp.toml, 10 seeds",
         path="platformer_study",
         commands=(
-            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
+            ("study", "experiments/platformer_gp.toml", "--seeds", "10", "--workers", "2")
+            + ("--set", "name=platformer")
             + ("--threshold", "2500", "--reference", "experiments/platformer_example.bt")
             + ("--out", "{out}", "-q"),
         ),
