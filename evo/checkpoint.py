@@ -80,15 +80,16 @@ def config_digest(cfg: Mapping[str, Any]) -> str:
     return hashlib.sha256(to_toml(fixed).encode("utf-8")).hexdigest()
 
 
-#: keys added to the config after checkpoints held its digest, oldest first, with the value
+#: keys added to the config after checkpoints held its digest, oldest first (append a new key
+#: at the end: the digests of older runs are made by taking keys off from the end), with the value
 #: every older run had (None: the whole table at its defaults): such a run's config.toml lacks
 #: the keys added after it was made, and so did its digest
 _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("variation", "guard_search"), 0),
     (("learner",), None),
     (("learner", "refine"), False),
-    (("learner", "restart_levels"), False),
     (("variation", "mutation_weights", "refine"), 0.0),
+    (("learner", "restart_levels"), False),
 )
 
 

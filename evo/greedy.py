@@ -137,6 +137,8 @@ def _refinements(
     """Each rule, and an action default, split into "a only when lit" and "else b"."""
     actions = vocabulary.actions
     for i, rule in enumerate((*rules, default)):
+        if i == len(rules) and not isinstance(rule, Leaf):
+            continue  # a default of another shape (a random tree's) is not split
         parts = rule_parts(rule, vocabulary)
         if parts is None or len(parts[0]) >= max_conditions:
             continue

@@ -126,6 +126,7 @@ LABELS = {
     "seeded+predictive": "evolved from the example, predictive (pooled [Wilson 95 %])",
     "greedy": "greedy learner (pooled [Wilson 95 %])",
     "greedy+predictive": "greedy learner, predictive (pooled [Wilson 95 %])",
+    "greedy-actions": "greedy learner from the actions (pooled [Wilson 95 %])",
     "greedy-actions+predictive": "greedy learner from the actions, predictive "
     "(pooled [Wilson 95 %])",
 }

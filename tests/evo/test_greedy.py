@@ -84,6 +84,14 @@ def test_refine_splits_a_rule_or_the_default_into_a_guarded_action_and_another_b
     assert "(? (-> c1 a1) (-> c2 a2) a1)" in narrow
 
 
+def test_refine_leaves_a_default_that_is_not_an_action_alone():
+    tree = parse("(? (-> c1 a1) (-> c2 a2))")  # a random tree: the default is a Sequence
+    plain = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3)))
+    got = set(texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3, refine=True)))
+    assert "(? (-> c1 a1) (-> c2 c3 a2) a1)" not in got
+    assert all(t.endswith("(-> c2 a2))") for t in got - plain)  # only the rule was split
+
+
 def test_a_rule_of_another_shape_is_kept_and_only_ever_removed():
     tree = parse("(? (-> (? c1 c2) a1) a2)")
     assert rule_parts(split(tree)[0][0], VOCAB) is None
@@ -228,8 +236,17 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
     assert runfolder.read_log(part)[-1]["generation"] == 3
 
 
+@pytest.mark.parametrize(
+    "missing",
+    [
+        [("learner", "refine"), ("learner", "restart_levels")],  # the evobt of [learner]
+        [("learner", "restart_levels")],  # the evobt of refine, before restart_levels
+    ],
+)
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
-def test_a_run_started_before_refine_and_restart_levels_existed_still_resumes(tmp_path, kind):
+def test_a_run_started_before_refine_and_restart_levels_existed_still_resumes(
+    tmp_path, kind, missing
+):
     import tomllib
 
     from evobt.evo.checkpoint import config_digest, save_checkpoint
@@ -239,9 +256,10 @@ def test_a_run_started_before_refine_and_restart_levels_existed_still_resumes(tm
     whole = run_toy(tmp_path, "whole", generations=3, **over)
     part = run_toy(tmp_path, "part", generations=1, **over)
     older = tomllib.loads((part / "config.toml").read_text())
-    del older["learner"]["refine"]  # what the evobt of the [learner] table wrote
-    del older["learner"]["restart_levels"]
-    del older["variation"]["mutation_weights"]["refine"]
+    for table, key in missing:
+        del older[table][key]
+    if ("learner", "refine") in missing:  # they came together
+        del older["variation"]["mutation_weights"]["refine"]
     (part / "config.toml").write_text(to_toml(older))
     state = load_checkpoint(part)
     state["config_sha256"] = config_digest(older)
@@ -310,6 +328,38 @@ def test_with_restart_levels_each_climb_trains_on_a_block_of_levels_of_its_own(t
     part = run_toy(tmp_path, "part", generations=2, **over)
     Evolution.resume(part, progress=False).run(6)
     assert log_without_time(part) == log_without_time(whole)
+
+
+def test_a_restart_population_is_scored_on_the_new_climbs_levels():
+    from evobt.evo.backends import SerialBackend
+    from evobt.evo.evaluation import FitnessCache, evaluate_trees
+
+    over = greedy(
+        population__size=12,  # the plan and its mutants: trees whose scores differ by level
+        population__init="seeded",
+        population__seeded_share=0.5,
+        seed=2,
+        learner__restarts=True,
+        learner__patience=1,
+        learner__restart_levels=True,
+        evaluation__seed_policy="by_seed",
+    )
+    evo = Evolution(toy_config(**over), None, progress=False)
+    for g in range(1, 9):
+        evo.run(g)
+        if evo.logbook[-1]["climb"] != evo.logbook[-2]["climb"]:
+            break  # this step ended with a restart: the population is the new climb's
+    else:
+        pytest.fail("no restart in 8 steps")
+    trees = [to_tree(i) for i in evo.population]
+
+    def cases_on(seeds):
+        results, _, _ = evaluate_trees(trees, seeds, evo.env_spec, SerialBackend(), FitnessCache())
+        return [r.per_episode for r in results]
+
+    new = cases_on(evo.train_seeds(g))  # the new climb's levels, the climb read from the log
+    assert new != cases_on(evo.train_seeds(g, evo.logbook[-2]["climb"]))  # levels that differ
+    assert [tuple(i.cases) for i in evo.population] == new
 
 
 @pytest.mark.parametrize(
