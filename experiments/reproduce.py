@@ -154,6 +154,27 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 50-75 min on 2 cores",
     ),
+    "platformer_greedy_actions_study": Reference(
+        about="the greedy learner from the actions, 12 steps: "
+        "experiments/platformer_greedy_actions.toml, 10 seeds",
+        path="platformer_greedy_actions_study",
+        commands=(
+            (
+                "study",
+                "experiments/platformer_greedy_actions.toml",
+                "--seeds",
+                "10",
+                "--workers",
+                "2",
+                "--threshold",
+                "2500",
+                "--out",
+                "{out}",
+                "-q",
+            ),
+        ),
+        cost="about 45 min on 2 cores",
+    ),
     "platformer_greedy_study": Reference(
         about="the greedy learner from random decision lists: "
         "experiments/platformer_greedy.toml, 10 seeds",
