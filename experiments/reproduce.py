@@ -154,6 +154,27 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 50-75 min on 2 cores",
     ),
+    "platformer_default_study": Reference(
+        about="the platformer default, the greedy learner from the actions: "
+        "experiments/platformer.toml, 10 seeds",
+        path="platformer_default_study",
+        commands=(
+            (
+                "study",
+                "experiments/platformer.toml",
+                "--seeds",
+                "10",
+                "--workers",
+                "2",
+                "--threshold",
+                "2500",
+                "--out",
+                "{out}",
+                "-q",
+            ),
+        ),
+        cost="about 60 min on 2 cores",
+    ),
     "platformer_greedy_actions_study": Reference(
         about="the greedy learner from the actions, 12 steps: "
         "experiments/platformer_greedy_actions.toml, 10 seeds",
