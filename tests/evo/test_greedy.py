@@ -301,16 +301,20 @@ def test_a_restart_after_init_actions_climbs_from_random_lists_not_the_actions_a
     assert not any(to_text(to_tree(i)) in actions for i in restart)
 
 
-def test_with_restart_levels_each_climb_trains_on_a_block_of_levels_of_its_own(tmp_path):
-    over = greedy(
-        population__size=4,
-        population__init="actions",
+def restart_levels(**over):
+    """A greedy run whose climbs restart often (patience 1), each on levels of its own."""
+    return greedy(
         seed=2,
         learner__restarts=True,
         learner__patience=1,
         learner__restart_levels=True,
         evaluation__seed_policy="by_seed",
+        **over,
     )
+
+
+def test_with_restart_levels_each_climb_trains_on_a_block_of_levels_of_its_own(tmp_path):
+    over = restart_levels(population__size=4, population__init="actions")
     evo = Evolution(toy_config(**over), None, progress=False)
     evo.run(6)
     climbs = sorted({r["climb"] for r in evo.logbook})
@@ -334,15 +338,8 @@ def test_a_restart_population_is_scored_on_the_new_climbs_levels():
     from evobt.evo.backends import SerialBackend
     from evobt.evo.evaluation import FitnessCache, evaluate_trees
 
-    over = greedy(
-        population__size=12,  # the plan and its mutants: trees whose scores differ by level
-        population__init="seeded",
-        population__seeded_share=0.5,
-        seed=2,
-        learner__restarts=True,
-        learner__patience=1,
-        learner__restart_levels=True,
-        evaluation__seed_policy="by_seed",
+    over = restart_levels(  # the plan and its mutants: trees whose scores differ by level
+        population__size=12, population__init="seeded", population__seeded_share=0.5
     )
     evo = Evolution(toy_config(**over), None, progress=False)
     for g in range(1, 9):
