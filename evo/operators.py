@@ -133,10 +133,7 @@ class Variation:
             for _r in range(rng.randint(1, MAX_ARITY - 1)):
                 conds: list[Node] = []
                 for _c in range(rng.randint(1, 2)):
-                    c: Node = Leaf(rng.choice(conditions))
-                    if self.inverter and rng.random() < 0.5:
-                        c = Inverter(c)
-                    conds.append(c)
+                    conds.append(self._random_literal())
                 rules.append(Sequence((*conds, Leaf(rng.choice(actions)))))
             tree = Fallback((*rules, Leaf(rng.choice(actions))))
             g = self.cls(from_tree(tree, self.pset))
@@ -224,10 +221,7 @@ class Variation:
         conditions, actions = self.vocabulary.conditions, self.vocabulary.actions
         if not conditions or not actions:
             return None
-        cond: Node = Leaf(self.rng.choice(conditions))
-        if self.inverter and self.rng.random() < 0.5:
-            cond = Inverter(cond)
-        rule = Sequence((cond, Leaf(self.rng.choice(actions))))
+        rule = Sequence((self._random_literal(), Leaf(self.rng.choice(actions))))
         nodes = subtrees(tree)
         spots = [
             i
@@ -240,6 +234,13 @@ class Variation:
         kids = list(nodes[i].children)
         kids.insert(self.rng.randrange(len(kids)), rule)  # never after the last child
         return replace_at(tree, i, nodes[i].with_children(tuple(kids)))
+
+    def _random_literal(self) -> Node:
+        """A random condition, inverted with probability 1/2 when the inverter is on."""
+        cond: Node = Leaf(self.rng.choice(self.vocabulary.conditions))
+        if self.inverter and self.rng.random() < 0.5:
+            cond = Inverter(cond)
+        return cond
 
     def _refine(self, tree: Node) -> Node | None:
         """Make a random action ``A`` conditional, with another action behind it:
@@ -255,9 +256,7 @@ class Variation:
             return None
         i = self.rng.choice(spots)
         action = subtrees(tree)[i]
-        cond: Node = Leaf(self.rng.choice(conditions))
-        if self.inverter and self.rng.random() < 0.5:
-            cond = Inverter(cond)
+        cond = self._random_literal()
         other = Leaf(self.rng.choice([a for a in actions if a != action.name]))
         return replace_at(tree, i, Fallback((Sequence((cond, action)), other)))
 
