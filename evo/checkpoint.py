@@ -90,6 +90,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "refine"), False),
     (("variation", "mutation_weights", "refine"), 0.0),
     (("learner", "restart_levels"), False),
+    (("learner", "screen"), "first"),
 )
 
 

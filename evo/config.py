@@ -160,6 +160,14 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=100_000,
         ),
+        "screen": Key(
+            str,
+            "first",
+            "'first' or 'failures' (greedy: screen on the first screen_episodes training "
+            "episodes, or each beam tree's neighbours on the episodes it scored worst on, "
+            "ranked by their gain there; 'failures' needs seed_policy 'fixed' or 'by_seed')",
+            choices=("first", "failures"),
+        ),
     },
     "population": {
         "size": Key(int, 40, "an integer from 4 to 100000", minimum=4, maximum=100_000),
@@ -414,6 +422,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
             f"than evaluation.train_episodes = {ev['train_episodes']} (or 0: off)"
+        )
+    if greedy and learner["screen"] == "failures" and ev["seed_policy"] == "rotate":
+        raise ConfigError(
+            f"{source}: learner.screen = 'failures' needs evaluation.seed_policy = 'fixed' or "
+            "'by_seed' (with 'rotate' the beam's scores are on last step's episodes)"
         )
     if ev["dask_address"] and ev["backend"] != "dask":
         raise ConfigError(

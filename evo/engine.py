@@ -388,7 +388,8 @@ class Evolution:
         lc = self.conf.learner
         beam = self._beam(lc.beam)
         seeds = self.train_seeds(g)
-        candidates, evals, hits, episodes = self._screen(self._greedy_candidates(beam), seeds, g)
+        candidates, parents = self._greedy_candidates(beam)
+        candidates, evals, hits, episodes = self._screen(candidates, parents, beam, seeds, g)
         nxt = beam + candidates
         if self.conf.evaluation.seed_policy == "rotate":
             for ind in beam:  # new seeds: the beam is measured again, on the same footing
@@ -435,13 +436,14 @@ class Evolution:
                 break
         return beam
 
-    def _greedy_candidates(self, beam: list[Any]) -> list[Any]:
-        """Every neighbour of the beam's trees, once, not a beam tree, within the limits."""
+    def _greedy_candidates(self, beam: list[Any]) -> tuple[list[Any], list[int]]:
+        """Every neighbour of the beam's trees, once, not a beam tree, within the limits; and
+        for each, the index of the beam tree it is a neighbour of (the first one)."""
         lc = self.conf.learner
         # the neighbours' flat form: genomes nest Fallbacks of more than four children
         seen = {to_text(join(*split(to_tree(p)))) for p in beam}
-        candidates = []
-        for p in beam:
+        candidates, parents = [], []
+        for k, p in enumerate(beam):
             for tree in neighbours(
                 to_tree(p),
                 self.vocabulary,
@@ -458,30 +460,52 @@ class Evolution:
                 genome = self.cls(self.var.genome(tree))
                 if genome_ok(genome, self.vocabulary, self.limits):
                     candidates.append(genome)
-        return candidates
+                    parents.append(k)
+        return candidates, parents
 
     def _screen(
-        self, candidates: list[Any], seeds: list[int], g: int
+        self, candidates: list[Any], parents: list[int], beam: list[Any], seeds: list[int], g: int
     ) -> tuple[list[Any], int, int, int]:
-        """The best ``screen_keep`` candidates by their objective on the first
-        ``screen_episodes`` of ``seeds``, in their order (all of them when screening is off
-        or they are few); returns them with the evaluations, cache hits and episodes spent."""
+        """The best ``screen_keep`` candidates, in their order (all of them when screening is
+        off or they are few); returns them with the evaluations, cache hits and episodes spent.
+
+        ``learner.screen = "first"`` ranks every candidate by its objective on the first
+        ``screen_episodes`` of ``seeds``. ``"failures"`` scores the neighbours of each beam
+        tree (``parents[i]`` indexes ``beam``) on the ``screen_episodes`` training episodes
+        that tree scored worst on, the situations where it fails, and ranks all candidates by
+        their gain over their beam tree there (objective: mean fitness minus parsimony)."""
         lc = self.conf.learner
         if not lc.screen_episodes or len(candidates) <= lc.screen_keep:
             return candidates, 0, 0, 0
-        screen = seeds[: lc.screen_episodes]
-        trees = [to_tree(c) for c in candidates]
-        with progress_bar(len(trees), f"screen {g}", self.progress, None) as bar:
-            results, evals, hits = evaluate_trees(
-                trees, screen, self.env_spec, self.backend, self.cache, bar.update
-            )
-        self.total_evaluations += evals
         cost = self.conf.selection.parsimony
-        score = [r.fitness - cost * len(c) for r, c in zip(results, candidates, strict=True)]
+        groups: dict[tuple[int, ...], list[int]] = {}
+        offsets: dict[tuple[int, ...], list[float]] = {}
+        for i, k in enumerate(parents):
+            p = beam[k]
+            where, offset = tuple(range(lc.screen_episodes)), 0.0
+            if lc.screen == "failures" and len(p.cases) == len(seeds):
+                worst = sorted(range(len(seeds)), key=lambda e: (p.cases[e], e))
+                where = tuple(sorted(worst[: lc.screen_episodes]))
+                offset = sum(p.cases[e] for e in where) / len(where) - cost * len(p)
+            groups.setdefault(where, []).append(i)
+            offsets.setdefault(where, []).append(offset)
+        score = [0.0] * len(candidates)
+        evals = hits = episodes = 0
+        with progress_bar(len(candidates), f"screen {g}", self.progress, None) as bar:
+            for where, members in groups.items():
+                screen = [seeds[e] for e in where]
+                trees = [to_tree(candidates[i]) for i in members]
+                results, e, h = evaluate_trees(
+                    trees, screen, self.env_spec, self.backend, self.cache, bar.update
+                )
+                evals, hits, episodes = evals + e, hits + h, episodes + e * len(screen)
+                for i, r, off in zip(members, results, offsets[where], strict=True):
+                    score[i] = r.fitness - cost * len(candidates[i]) - off
+        self.total_evaluations += evals
         # sorted is stable: ties keep the neighbours' order
         order = sorted(range(len(candidates)), key=lambda i: -score[i])
         kept = [candidates[i] for i in sorted(order[: lc.screen_keep])]
-        return kept, evals, hits, evals * len(screen)
+        return kept, evals, hits, episodes
 
     def _climb(self) -> int:
         """The greedy climb the last logged step belongs to (0 before any restart)."""

@@ -239,12 +239,13 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
 @pytest.mark.parametrize(
     "missing",
     [
-        [("learner", "refine"), ("learner", "restart_levels")],  # the evobt of [learner]
-        [("learner", "restart_levels")],  # the evobt of refine, before restart_levels
+        [("learner", "refine"), ("learner", "restart_levels"), ("learner", "screen")],
+        [("learner", "restart_levels"), ("learner", "screen")],  # the evobt of refine
+        [("learner", "screen")],  # the evobt of restart_levels, before screen
     ],
 )
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
-def test_a_run_started_before_refine_and_restart_levels_existed_still_resumes(
+def test_a_run_started_before_refine_restart_levels_and_screen_existed_still_resumes(
     tmp_path, kind, missing
 ):
     import tomllib
