@@ -188,6 +188,81 @@ def test_screening_scores_every_neighbour_on_a_few_episodes_and_the_best_on_all(
     assert row["episodes"] == pytest.approx(n_neigh * 1 + 5 * 3, abs=2 * 3)
 
 
+def failure_screening_run(screen="failures", keep=5):
+    """A greedy toy run after generation 0 whose two beam trees say they scored unevenly on
+    the five training levels (the toy world scores a tree alike on every level)."""
+    cfg = toy_config(
+        **greedy(learner__screen_episodes=2, learner__screen_keep=keep, learner__screen=screen),
+        evaluation__train_episodes=5,
+        evaluation__seed_policy="by_seed",
+        seed=2,
+    )
+    evo = Evolution(cfg, None, progress=False)
+    evo.run(0)
+    beam = evo._beam(2)
+    assert len(beam) == 2
+    # worst levels: 3 and 1 for the first tree, 0 and 2 (tied with 4, which comes later) for
+    # the second; the first tree's are far better than the second's
+    beam[0].cases = (30.0, 25.0, 40.0, 20.0, 35.0)
+    beam[1].cases = (-1.0, 2.0, 0.0, 9.0, 0.0)
+    evo._beam = lambda width: beam
+    return evo, beam
+
+
+@pytest.mark.parametrize("screen", ["first", "failures"])
+def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
+    monkeypatch, screen
+):
+    import evobt.evo.engine as engine
+
+    evo, beam = failure_screening_run(screen)
+    seeds = evo.train_seeds(1)
+    calls = []
+    real = engine.evaluate_trees
+
+    def spy(trees, ep_seeds, *args):
+        calls.append(([to_text(t) for t in trees], list(ep_seeds)))
+        return real(trees, ep_seeds, *args)
+
+    monkeypatch.setattr(engine, "evaluate_trees", spy)
+    evo.run(1)
+    screens = [c for c in calls if len(c[1]) == 2 and set(c[1]) <= set(seeds)]
+    if screen == "first":
+        assert [s for _, s in screens] == [seeds[:2]]
+        return
+    first, second = (
+        {to_text(t) for t in neighbours(to_tree(p), evo.vocabulary, max_rules=6, max_conditions=3)}
+        for p in beam
+    )
+    assert [s for _, s in screens] == [[seeds[1], seeds[3]], [seeds[0], seeds[2]]]
+    assert set(screens[0][0]) <= first and set(screens[1][0]) <= second - first
+
+
+def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_failed():
+    from evobt.evo.backends import SerialBackend
+    from evobt.evo.evaluation import evaluate_trees
+
+    evo, beam = failure_screening_run(keep=4)
+    evo.backend = SerialBackend()  # run() closed its own
+    seeds = evo.train_seeds(1)
+    candidates, parents = evo._greedy_candidates(beam)
+    cost = evo.conf.selection.parsimony
+    worst = {0: [1, 3], 1: [0, 2]}
+    gain = []
+    for c, k in zip(candidates, parents, strict=True):
+        (r,), _, _ = evaluate_trees(
+            [to_tree(c)], [seeds[e] for e in worst[k]], evo.env_spec, evo.backend, evo.cache
+        )
+        before = sum(beam[k].cases[e] for e in worst[k]) / 2 - cost * len(beam[k])
+        gain.append(r.fitness - cost * len(c) - before)
+    kept, *_ = evo._screen(candidates, parents, beam, seeds, 1)
+    top = sorted(range(len(candidates)), key=lambda i: -gain[i])[:4]
+    assert [to_text(to_tree(c)) for c in kept] == [
+        to_text(to_tree(candidates[i])) for i in sorted(top)
+    ]
+    assert {parents[i] for i in top} == {1}  # the gain, not the score: the worse tree's
+
+
 def test_by_seed_gives_each_run_seed_its_own_fixed_training_levels():
     a = Evolution(toy_config(evaluation__seed_policy="by_seed"), None, progress=False)
     b = Evolution(toy_config(evaluation__seed_policy="by_seed", seed=4), None, progress=False)
@@ -204,6 +279,16 @@ def test_by_seed_gives_each_run_seed_its_own_fixed_training_levels():
             {"learner__kind": "greedy", "learner__screen_episodes": 2},
             r"learner.screen_episodes = 2 must be smaller than evaluation.train_episodes = 2",
         ),
+        (
+            {
+                "learner__kind": "greedy",
+                "learner__screen": "failures",
+                "learner__screen_episodes": 1,
+                "evaluation__seed_policy": "rotate",
+            },
+            r"learner.screen = 'failures' needs evaluation.seed_policy = 'fixed' or 'by_seed'",
+        ),
+        ({"learner__screen": "worst"}, r"learner.screen.*'first' or 'failures'"),
         (
             {"learner__kind": "greedy", "selection__mode": "nsga2"},
             r"learner.kind = 'greedy' works with selection.mode = 'single' only",
