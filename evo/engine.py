@@ -466,24 +466,41 @@ class Evolution:
     def _screen(
         self, candidates: list[Any], parents: list[int], beam: list[Any], seeds: list[int], g: int
     ) -> tuple[list[Any], int, int, int]:
-        """The best ``screen_keep`` candidates, in their order (all of them when screening is
-        off or they are few); returns them with the evaluations, cache hits and episodes spent.
-
-        ``learner.screen = "first"`` ranks every candidate by its objective on the first
-        ``screen_episodes`` of ``seeds``. ``"failures"`` scores the neighbours of each beam
-        tree (``parents[i]`` indexes ``beam``) on the ``screen_episodes`` training episodes
-        that tree scored worst on, the situations where it fails, and ranks all candidates by
-        their gain over their beam tree there (objective: mean fitness minus parsimony)."""
+        """The best ``screen_keep`` candidates by :meth:`_screen_scores`, in their order (all
+        of them when screening is off or they are few); returns them with the evaluations,
+        cache hits and episodes spent."""
         lc = self.conf.learner
         if not lc.screen_episodes or len(candidates) <= lc.screen_keep:
             return candidates, 0, 0, 0
+        score, evals, hits, episodes = self._screen_scores(candidates, parents, beam, seeds, g)
+        self.total_evaluations += evals
+        # sorted is stable: ties keep the neighbours' order
+        order = sorted(range(len(candidates)), key=lambda i: -score[i])
+        kept = [candidates[i] for i in sorted(order[: lc.screen_keep])]
+        return kept, evals, hits, episodes
+
+    def _screen_scores(
+        self, candidates: list[Any], parents: list[int], beam: list[Any], seeds: list[int], g: int
+    ) -> tuple[list[float], int, int, int]:
+        """Each candidate's screening score, and the evaluations, cache hits and episodes.
+
+        ``learner.screen = "first"``: its objective (mean fitness minus parsimony) on the first
+        ``screen_episodes`` of ``seeds``. ``"failures"``: the neighbours of each beam tree
+        (``parents[i]`` indexes ``beam``) are scored on the ``screen_episodes`` training
+        episodes that tree scored worst on (ties: the earlier episode), the situations where
+        it fails, and a candidate's score is its gain over its beam tree's objective there (a
+        neighbour of two beam trees goes with the first)."""
+        lc = self.conf.learner
         cost = self.conf.selection.parsimony
         groups: dict[tuple[int, ...], list[int]] = {}
         offsets: dict[tuple[int, ...], list[float]] = {}
+        # every beam tree's scores are on this step's seeds (rotate is refused); were one not,
+        # gains and plain objectives would share a ranking: all go on the first episodes then
+        failures = lc.screen == "failures" and all(len(p.cases) == len(seeds) for p in beam)
         for i, k in enumerate(parents):
             p = beam[k]
             where, offset = tuple(range(lc.screen_episodes)), 0.0
-            if lc.screen == "failures" and len(p.cases) == len(seeds):
+            if failures:
                 worst = sorted(range(len(seeds)), key=lambda e: (p.cases[e], e))
                 where = tuple(sorted(worst[: lc.screen_episodes]))
                 offset = sum(p.cases[e] for e in where) / len(where) - cost * len(p)
@@ -501,11 +518,7 @@ class Evolution:
                 evals, hits, episodes = evals + e, hits + h, episodes + e * len(screen)
                 for i, r, off in zip(members, results, offsets[where], strict=True):
                     score[i] = r.fitness - cost * len(candidates[i]) - off
-        self.total_evaluations += evals
-        # sorted is stable: ties keep the neighbours' order
-        order = sorted(range(len(candidates)), key=lambda i: -score[i])
-        kept = [candidates[i] for i in sorted(order[: lc.screen_keep])]
-        return kept, evals, hits, episodes
+        return score, evals, hits, episodes
 
     def _climb(self) -> int:
         """The greedy climb the last logged step belongs to (0 before any restart)."""

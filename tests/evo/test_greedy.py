@@ -188,11 +188,12 @@ def test_screening_scores_every_neighbour_on_a_few_episodes_and_the_best_on_all(
     assert row["episodes"] == pytest.approx(n_neigh * 1 + 5 * 3, abs=2 * 3)
 
 
-def failure_screening_run(screen="failures", keep=5):
+def failure_screening_run(screen="failures", keep=5, parsimony=0.01):
     """A greedy toy run after generation 0 whose two beam trees say they scored unevenly on
     the five training levels (the toy world scores a tree alike on every level)."""
     cfg = toy_config(
         **greedy(learner__screen_episodes=2, learner__screen_keep=keep, learner__screen=screen),
+        selection__parsimony=parsimony,
         evaluation__train_episodes=5,
         evaluation__seed_policy="by_seed",
         seed=2,
@@ -221,12 +222,16 @@ def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
     real = engine.evaluate_trees
 
     def spy(trees, ep_seeds, *args):
-        calls.append(([to_text(t) for t in trees], list(ep_seeds)))
-        return real(trees, ep_seeds, *args)
+        out = real(trees, ep_seeds, *args)
+        calls.append(([to_text(t) for t in trees], list(ep_seeds), out[1]))
+        return out
 
     monkeypatch.setattr(engine, "evaluate_trees", spy)
     evo.run(1)
-    screens = [c for c in calls if len(c[1]) == 2 and set(c[1]) <= set(seeds)]
+    row, train = evo.logbook[-1], [c for c in calls if set(c[1]) <= set(seeds)]
+    assert row["evaluations"] == sum(e for *_, e in train)  # every group's screening counted
+    assert row["episodes"] == sum(e * len(s) for _, s, e in train)
+    screens = [c[:2] for c in calls if len(c[1]) == 2 and set(c[1]) <= set(seeds)]
     if screen == "first":
         assert [s for _, s in screens] == [seeds[:2]]
         return
@@ -242,7 +247,8 @@ def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_
     from evobt.evo.backends import SerialBackend
     from evobt.evo.evaluation import evaluate_trees
 
-    evo, beam = failure_screening_run(keep=4)
+    evo, beam = failure_screening_run(keep=4, parsimony=4.0)
+    assert len(beam[0]) != len(beam[1])  # each tree's size counts in its gain
     evo.backend = SerialBackend()  # run() closed its own
     seeds = evo.train_seeds(1)
     candidates, parents = evo._greedy_candidates(beam)
@@ -255,6 +261,8 @@ def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_
         )
         before = sum(beam[k].cases[e] for e in worst[k]) / 2 - cost * len(beam[k])
         gain.append(r.fitness - cost * len(c) - before)
+    score, *_ = evo._screen_scores(candidates, parents, beam, seeds, 1)
+    assert score == pytest.approx(gain, abs=1e-9)
     kept, *_ = evo._screen(candidates, parents, beam, seeds, 1)
     top = sorted(range(len(candidates)), key=lambda i: -gain[i])[:4]
     assert [to_text(to_tree(c)) for c in kept] == [
@@ -443,6 +451,23 @@ def test_a_restart_population_is_scored_on_the_new_climbs_levels():
     new = cases_on(evo.train_seeds(g))  # the new climb's levels, the climb read from the log
     assert new != cases_on(evo.train_seeds(g, evo.logbook[-2]["climb"]))  # levels that differ
     assert [tuple(i.cases) for i in evo.population] == new
+
+
+def test_failure_screening_across_new_climbs_resumes_like_left_alone(tmp_path):
+    over = restart_levels(
+        population__size=12,
+        population__init="seeded",
+        population__seeded_share=0.5,
+        learner__screen="failures",
+        learner__screen_episodes=1,
+        learner__screen_keep=5,
+        evaluation__train_episodes=3,
+    )
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    assert len({r["climb"] for r in log_without_time(whole)}) >= 2
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
 
 
 @pytest.mark.parametrize(
