@@ -44,6 +44,37 @@ def test_a_study_entrys_reference_tree_plays_in_its_configs_environment(name):
         check_reference(load(ROOT / args.reference), spec, args.set or [])
 
 
+@pytest.mark.parametrize("name", list(rep.REFERENCES))
+def test_a_study_entrys_command_makes_the_configs_of_its_committed_runs(name):
+    # a changed default in experiments/*.toml must not leave an entry that no longer
+    # reproduces its committed result: each run's config.toml resolves to what the entry's
+    # command would run (a schema key added since takes its default on both sides)
+    from evobt.evo.analysis.study import plan_study
+    from evobt.evo.config import load_config
+
+    entry, checked = rep.REFERENCES[name], 0
+    for cmd in rep.commands(entry, Path("/tmp/x")):
+        args = build_parser().parse_args(cmd)
+        if cmd[0] != "study":
+            continue
+        overrides = list(args.set or []) + (
+            [f"generations={args.generations}"] if args.generations is not None else []
+        )
+        configs = [str(ROOT / c) for c in args.configs]
+        for spec in plan_study(configs, args.seeds, "/tmp/x", overrides):
+            committed = ROOT / rep.REFERENCE / entry.path / spec.label / f"seed-{spec.seed}"
+            if not (committed / "config.toml").is_file():
+                continue
+            want = rep._flat(load_config(spec.config, list(spec.overrides)))
+            got = rep._flat(load_config(committed / "config.toml"))
+            want.pop("evaluation.backend"), got.pop("evaluation.backend")
+            diff = sorted(k for k in want.keys() | got.keys() if want.get(k) != got.get(k))
+            assert not diff, f"{committed}: {[(k, got.get(k), want.get(k)) for k in diff]}"
+            checked += 1
+    if any(c[0] == "study" for c in rep.commands(entry, Path("/tmp/x"))):
+        assert checked, f"{name}: no committed run folder matches the study's runs"
+
+
 def test_the_default_folder_is_new_and_outside_the_reference(tmp_path):
     (tmp_path / "quickstart").mkdir()
     assert rep.new_folder("quickstart", tmp_path) == tmp_path / "quickstart-2"
