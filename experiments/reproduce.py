@@ -154,13 +154,24 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 50-75 min on 2 cores",
     ),
+    "platformer_failures_study": Reference(
+        about="the platformer default, the greedy learner from the actions, screened where "
+        "its trees fail: experiments/platformer.toml, 10 seeds",
+        path="platformer_failures_study",
+        commands=(
+            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
+            + ("--threshold", "2500", "--set", "learner.screen=failures")
+            + ("--set", "name=platformer_failures", "--out", "{out}", "-q"),
+        ),
+        cost="about 75 min on 2 cores",
+    ),
     "platformer_default_study": Reference(
-        about="the platformer default, the greedy learner from the actions: "
-        "experiments/platformer.toml, 10 seeds",
+        about="the greedy learner from the actions with last_rule, screened on the first "
+        "levels (the platformer default before screen = 'failures'): 10 seeds",
         path="platformer_default_study",
         commands=(
             ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
-            + ("--threshold", "2500", "--out", "{out}", "-q"),
+            + ("--threshold", "2500", "--set", "learner.screen=first", "--out", "{out}", "-q"),
         ),
         cost="about 60 min on 2 cores",
     ),
