@@ -192,7 +192,8 @@ def main(argv: list[str] | None = None) -> int:
             gens = "/".join(str(g) for g in sorted({g for _r, g in runs}))
             both = pooled(rates)
             med = median(r.rate for r in rates)
-            row.append(f"{both.text()}; median {med:.2f}, {len(rates)} runs × {gens} gen.")
+            runs_word = "run" if len(rates) == 1 else "runs"
+            row.append(f"{both.text()}; median {med:.2f}, {len(rates)} {runs_word} × {gens} gen.")
             entry["evolved"][label] = [{**r.__dict__, "generations": g} for r, g in runs]
         rows.append(row)
         data.append(entry)
