@@ -492,32 +492,32 @@ class Evolution:
         neighbour of two beam trees goes with the first)."""
         lc = self.conf.learner
         cost = self.conf.selection.parsimony
-        groups: dict[tuple[int, ...], list[int]] = {}
-        offsets: dict[tuple[int, ...], list[float]] = {}
+        # per beam tree: the episodes its neighbours are screened on, and the objective there
+        # that their scores are taken from (0: the plain objective)
+        where: list[tuple[int, ...]] = [tuple(range(lc.screen_episodes))] * len(beam)
+        offset = [0.0] * len(beam)
         # every beam tree's scores are on this step's seeds (rotate is refused); were one not,
         # gains and plain objectives would share a ranking: all go on the first episodes then
-        failures = lc.screen == "failures" and all(len(p.cases) == len(seeds) for p in beam)
-        for i, k in enumerate(parents):
-            p = beam[k]
-            where, offset = tuple(range(lc.screen_episodes)), 0.0
-            if failures:
+        if lc.screen == "failures" and all(len(p.cases) == len(seeds) for p in beam):
+            for k, p in enumerate(beam):
                 worst = sorted(range(len(seeds)), key=lambda e: (p.cases[e], e))
-                where = tuple(sorted(worst[: lc.screen_episodes]))
-                offset = sum(p.cases[e] for e in where) / len(where) - cost * len(p)
-            groups.setdefault(where, []).append(i)
-            offsets.setdefault(where, []).append(offset)
+                where[k] = tuple(sorted(worst[: lc.screen_episodes]))
+                offset[k] = sum(p.cases[e] for e in where[k]) / len(where[k]) - cost * len(p)
+        groups: dict[tuple[int, ...], list[int]] = {}
+        for i, k in enumerate(parents):
+            groups.setdefault(where[k], []).append(i)
         score = [0.0] * len(candidates)
         evals = hits = episodes = 0
         with progress_bar(len(candidates), f"screen {g}", self.progress, None) as bar:
-            for where, members in groups.items():
-                screen = [seeds[e] for e in where]
+            for episodes_at, members in groups.items():
+                screen = [seeds[e] for e in episodes_at]
                 trees = [to_tree(candidates[i]) for i in members]
                 results, e, h = evaluate_trees(
                     trees, screen, self.env_spec, self.backend, self.cache, bar.update
                 )
                 evals, hits, episodes = evals + e, hits + h, episodes + e * len(screen)
-                for i, r, off in zip(members, results, offsets[where], strict=True):
-                    score[i] = r.fitness - cost * len(candidates[i]) - off
+                for i, r in zip(members, results, strict=True):
+                    score[i] = r.fitness - cost * len(candidates[i]) - offset[parents[i]]
         return score, evals, hits, episodes
 
     def _climb(self) -> int:
