@@ -91,6 +91,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("variation", "mutation_weights", "refine"), 0.0),
     (("learner", "restart_levels"), False),
     (("learner", "screen"), "first"),
+    (("learner", "restart_from"), "init"),
 )
 
 

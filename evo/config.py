@@ -145,6 +145,14 @@ SCHEMA: dict[str, Any] = {
             "true or false (greedy, with restarts and seed_policy 'by_seed': each new climb "
             "trains on new levels, a block of its own)",
         ),
+        "restart_from": Key(
+            str,
+            "init",
+            "'init' or 'champion' (greedy, with restart_levels: a new climb starts from a new "
+            "first population as population.init says, or from the champion so far and the "
+            "stuck climb's beam, on the new climb's levels)",
+            choices=("init", "champion"),
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -417,6 +425,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: learner.restart_levels = true needs learner.restarts = true and "
             "evaluation.seed_policy = 'by_seed' (it gives each new climb new training levels)"
+        )
+    if greedy and learner["restart_from"] == "champion" and not learner["restart_levels"]:
+        raise ConfigError(
+            f"{source}: learner.restart_from = 'champion' needs learner.restart_levels = true "
+            "(on the same levels the champion would climb the same way again)"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

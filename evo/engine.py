@@ -406,7 +406,10 @@ class Evolution:
                 e4, h4 = self._update_champion(nxt)
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
-            nxt = self._breed_first(restart=True)
+            if lc.restart_from == "champion":
+                nxt = self._champion_start(nxt)
+            else:
+                nxt = self._breed_first(restart=True)
             e3, h3 = self._evaluate(nxt, g, climb=climb + 1)
             evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * len(seeds)
             climb += 1
@@ -415,12 +418,29 @@ class Evolution:
         self.generation = g
         self._record(evals, hits, time.perf_counter() - start, episodes=episodes)
 
-    def _beam(self, width: int) -> list[Any]:
+    def _champion_start(self, stuck: list[Any]) -> list[Any]:
+        """A new climb's first population with ``learner.restart_from = "champion"``: the
+        champion so far (without validation episodes, the hall of fame's best), then the
+        ``beam`` best behaviours of the stuck climb's last step, other trees than it, unscored
+        (the new climb has new levels)."""
+        best = parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
+        first = [self.cls(self.var.genome(best))]
+        texts = {to_text(best)}
+        for ind in self._beam(len(stuck), stuck):
+            text = to_text(to_tree(ind))
+            if text not in texts and len(first) <= self.conf.learner.beam:
+                texts.add(text)
+                first.append(self.cls(ind))
+        return first
+
+    def _beam(self, width: int, population: list[Any] | None = None) -> list[Any]:
         """Copies of the ``width`` best trees of distinct behaviours (trees that score alike on
-        every training episode play alike), their scores kept."""
+        every training episode play alike), their scores kept; of ``population``, default the
+        current one."""
         beam: list[Any] = []
         behaviours = set()
-        for ind in tools.selBest(self.population, len(self.population)):
+        pop = self.population if population is None else population
+        for ind in tools.selBest(pop, len(pop)):
             key = tuple(ind.cases)
             if key in behaviours:
                 continue

@@ -332,9 +332,15 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
 @pytest.mark.parametrize(
     "missing",
     [
-        [("learner", "refine"), ("learner", "restart_levels"), ("learner", "screen")],
-        [("learner", "restart_levels"), ("learner", "screen")],  # the evobt of refine
-        [("learner", "screen")],  # the evobt of restart_levels, before screen
+        [
+            ("learner", "refine"),
+            ("learner", "restart_levels"),
+            ("learner", "screen"),
+            ("learner", "restart_from"),
+        ],
+        [("learner", "restart_levels"), ("learner", "screen"), ("learner", "restart_from")],
+        [("learner", "screen"), ("learner", "restart_from")],  # the evobt of restart_levels
+        [("learner", "restart_from")],  # the evobt of screen, before restart_from
     ],
 )
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
@@ -468,6 +474,77 @@ def test_failure_screening_across_new_climbs_resumes_like_left_alone(tmp_path):
     part = run_toy(tmp_path, "part", generations=2, **over)
     Evolution.resume(part, progress=False).run(6)
     assert log_without_time(part) == log_without_time(whole)
+
+
+def champion_restarts(**over):
+    """restart_levels with restart_from = "champion", climbs from the plan and its mutants."""
+    over = {"evaluation__validation_episodes": 2, **over}
+    return restart_levels(
+        population__size=12,
+        population__init="seeded",
+        population__seeded_share=0.5,
+        learner__restart_from="champion",
+        **over,
+    )
+
+
+def test_restart_from_champion_climbs_on_from_the_champion_and_the_stuck_beam():
+    evo = Evolution(toy_config(**champion_restarts()), None, progress=False)
+    seen = {}
+    start = evo._champion_start
+
+    def spy(stuck):
+        seen["stuck"] = [to_text(to_tree(i)) for i in evo._beam(len(stuck), stuck)]
+        seen["champion"] = evo.champion[0]
+        return start(stuck)
+
+    evo._champion_start = spy
+    for g in range(1, 9):
+        evo.run(g)
+        if evo.logbook[-1]["climb"] != evo.logbook[-2]["climb"]:
+            break
+    else:
+        pytest.fail("no restart in 8 steps")
+    first = [to_text(to_tree(i)) for i in evo.population]
+    # the champion (chosen on validation levels just before), then the beam's other trees
+    assert first[0] == seen["champion"]
+    assert first[1:] == [t for t in seen["stuck"] if t != seen["champion"]][: len(first) - 1]
+    assert len(first) == 1 + evo.conf.learner.beam
+    # scored on the new climb's levels, none of the initial population's random trees
+    assert all(len(i.cases) == evo.conf.evaluation.train_episodes for i in evo.population)
+    assert not set(first[1:]) & {to_text(to_tree(i)) for i in evo._breed_first(restart=True)}
+
+
+def test_restart_from_champion_resumes_like_left_alone(tmp_path):
+    over = champion_restarts()
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    assert len({r["climb"] for r in log_without_time(whole)}) >= 2
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+
+
+def test_restart_from_champion_starts_from_the_validation_champion_not_the_training_best():
+    evo = Evolution(toy_config(**champion_restarts()), None, progress=False)
+    evo.run(2)
+    worst = to_text(to_tree(min(evo.population, key=lambda i: i.fitness.values[0])))
+    assert worst != to_text(to_tree(evo.hof[0]))
+    evo.champion = (worst, 0.0, 0.0)  # the champion is whatever did best on validation
+    assert to_text(to_tree(evo._champion_start(evo.population)[0])) == worst
+    plain = Evolution(
+        toy_config(**champion_restarts(evaluation__validation_episodes=0)), None, progress=False
+    )
+    plain.run(2)
+    first = plain._champion_start(plain.population)  # no validation: the hall of fame's best
+    assert to_text(to_tree(first[0])) == to_text(to_tree(plain.hof[0]))
+
+
+def test_restart_from_champion_needs_restart_levels():
+    with pytest.raises(ConfigError, match="learner.restart_from = 'champion' needs"):
+        toy_config(**greedy(learner__restart_from="champion"))
+    with pytest.raises(ConfigError, match=r"learner.restart_from.*'init' or 'champion'"):
+        toy_config(**greedy(learner__restart_from="best"))
 
 
 @pytest.mark.parametrize(
