@@ -225,3 +225,55 @@ def test_the_predictive_conditions_are_offered_only_when_asked_for():
     assert extended.conditions == plain.conditions + ("jump_lands_safe", "enemy_near")
     with pytest.raises(ValueError, match="option predictive='yes': must be true or false"):
         PlatformerEnv(predictive="yes")
+
+
+# --- the grid's padding and the observation vector (mutation testing: not pinned before) -----
+
+
+@pytest.mark.parametrize("pad", [1, 3])
+def test_the_padded_grid_is_wall_left_of_the_map_empty_elsewhere_outside_it(pad):
+    from evobt.envs.platformer.level import Level
+    from evobt.envs.platformer.sensors import TileGrid
+
+    level = Level.from_ascii(LAYOUT)
+    grid = TileGrid(level, pad)
+    assert (grid.stride, grid.rows) == (level.width + 2 * pad, level.height + 2 * pad)
+    for row in range(-pad, level.height + pad):
+        for col in range(-pad, level.width + pad):
+            solid = col < 0 or (0 <= row < level.height and level.is_solid(col, row))
+            flat = (row + pad) * grid.stride + col + pad
+            assert grid.cells[flat] == (1 if solid else 0), (col, row)
+    # lookups far outside clamp to the padded ring's inner edge, never out of the buffer
+    assert grid.index(-100, 2) == grid.index(1 - pad, 2)
+    assert grid.index(level.width + 100, 2) == grid.index(level.width + pad - 2, 2)
+    assert grid.index(3, -100) == grid.index(3, 1 - pad)
+    assert grid.index(3, level.height + 100) == grid.index(3, level.height + pad - 2)
+    assert grid.index(3, 2) == (2 + pad) * grid.stride + 3 + pad
+    # the lowest solid row of each column, a large number over a column without any
+    assert grid.min_solid_row[pad + 0] == 0 and grid.min_solid_row[0] == 0  # left: wall
+    pit = Level.from_ascii("......\nM....F\n##.###\n")
+    assert TileGrid(pit, pad).min_solid_row[pad + 2] > 10**5
+
+
+def test_the_observation_is_the_cell_bits_then_ground_shot_and_speeds():
+    env = PlatformerEnv(level=LAYOUT)
+    obs, _ = env.reset(seed=0)
+    n = env.field**2
+    assert len(obs) == 2 * n + 4
+    assert [k for k in range(n) if obs[k] == 1.0] == [8, 14, *range(15, 25)]
+    assert [k for k in range(n) if obs[n + k] == 1.0] == [13]
+    assert set(obs[: 2 * n]) <= {0.0, 1.0}
+    assert list(obs[2 * n :]) == [1.0, 1.0, 0.0, 0.0]  # standing, may shoot, at rest
+
+    flat = PlatformerEnv(level="............\n..M........F\n############\n", stall_time=100.0)
+    flat.reset(seed=0)
+    for _ in range(4):
+        obs, *_ = flat.step("run_right")
+    p, v = flat.world.p, flat.world.player.velocity
+    assert obs[-2] == pytest.approx(v.x / p.run_speed) and 0.0 < obs[-2] <= 1.0
+    obs, *_ = flat.step("shoot")
+    assert obs[-3] == 0.0  # the fireball's cooldown
+    obs, *_ = flat.step("jump")
+    v = flat.world.player.velocity
+    assert obs[-4] == 0.0  # in the air
+    assert obs[-1] == pytest.approx(v.y / p.jump_speed, abs=1e-6) and obs[-1] > 0.0
