@@ -239,17 +239,17 @@ class Senses:
         accel = p.ground_accel * dt * per_tick
         air_accel = p.air_accel * dt * per_tick
         # 1. the player's path, one entry per physics step: (x, y, vy), until 0.3 s after
-        #    landing; a fall out of the level is unsafe at once
+        #    landing; a fall out of the level is unsafe at once. A tile test whose cells are
+        #    those of the step before has that step's answer (the map does not change): the
+        #    last cells tested and their answer are kept, the tests run only on new cells
+        floor = math.floor
         path = []
+        append = path.append
+        steps = round(MAX_FLIGHT / dt)
         landed_at = -1
-        after = round(LANDING_MARGIN / dt)
-        for i in range(round(MAX_FLIGHT / dt)):
-            if landed_at >= 0:
-                if i - landed_at > after:
-                    break
-                x += vx * dt
-                path.append((x, y, 0.0))
-                continue
+        wall_c = wall_r0 = wall_r1 = land_r = land_c0 = land_c1 = None
+        wall_hit = False
+        for i in range(steps):
             if i % per_tick == 0:
                 d = target - vx
                 vx += accel if d > accel else (-accel if d < -accel else d)
@@ -257,31 +257,46 @@ class Senses:
             vy -= gdt
             nx = x + vx * dt
             if vx > 0.0:
-                c = math.floor(nx + hw)
-                c = col_lo if c < col_lo else (col_hi if c > col_hi else c)
-                for r in range(math.floor(y - hh + SKIN), math.floor(y + hh - SKIN) + 1):
-                    r = row_lo if r < row_lo else (row_hi if r > row_hi else r)
-                    if cells[(r + pad) * stride + c + pad] == 1:
-                        vx, nx = 0.0, x
-                        break
+                c = floor(nx + hw)
+                r0 = floor(y - hh + SKIN)
+                r1 = floor(y + hh - SKIN)
+                if c != wall_c or r0 != wall_r0 or r1 != wall_r1:
+                    wall_c, wall_r0, wall_r1 = c, r0, r1
+                    wall_hit = False
+                    c = col_lo if c < col_lo else (col_hi if c > col_hi else c)
+                    for r in range(r0, r1 + 1):
+                        r = row_lo if r < row_lo else (row_hi if r > row_hi else r)
+                        if cells[(r + pad) * stride + c + pad] == 1:
+                            wall_hit = True
+                            break
+                if wall_hit:
+                    vx, nx = 0.0, x
             x = nx
             ny = y + vy * dt
             if vy < 0.0:
-                r = math.floor(ny - hh)
-                r = row_lo if r < row_lo else (row_hi if r > row_hi else r)
-                base = (r + pad) * stride + pad
-                for c in range(math.floor(x - hw + SKIN), math.floor(x + hw - SKIN) + 1):
-                    c = col_lo if c < col_lo else (col_hi if c > col_hi else c)
-                    if cells[base + c] == 1:
-                        landed_at, vy = i, 0.0
+                r = floor(ny - hh)
+                c0 = floor(x - hw + SKIN)
+                c1 = floor(x + hw - SKIN)
+                if r != land_r or c0 != land_c0 or c1 != land_c1:
+                    land_r, land_c0, land_c1 = r, c0, c1
+                    r = row_lo if r < row_lo else (row_hi if r > row_hi else r)
+                    base = (r + pad) * stride + pad
+                    for c in range(c0, c1 + 1):
+                        c = col_lo if c < col_lo else (col_hi if c > col_hi else c)
+                        if cells[base + c] == 1:
+                            landed_at = i
+                            break
+                    if landed_at >= 0:
+                        append((x, y, 0.0))
                         break
-                if landed_at >= 0:
-                    path.append((x, y, 0.0))
-                    continue
             y = ny
             if y < FALL_LIMIT:
                 return False
-            path.append((x, y, vy))
+            append((x, y, vy))
+        if landed_at >= 0:  # on the ground: walking on at the landing speed
+            for _ in range(min(round(LANDING_MARGIN / dt), steps - 1 - landed_at)):
+                x += vx * dt
+                append((x, y, 0.0))
         # 2. each enemy that can come near the path walks on; meeting it other than from
         #    above (a stomp) is unsafe
         if not w.enemies:
