@@ -31,6 +31,7 @@ MAX_FLIGHT = 2.5  #: s of flight :meth:`Senses.jump_lands_safe` predicts at most
 LANDING_MARGIN = 0.3  #: s after landing during which no enemy may meet the player
 FOE_RANGE = 12.0  #: tiles: enemies further away cannot reach the jump's path in time
 SKIN = 0.05  #: tiles a box may overlap a tile's edge without touching it
+JUMP_MEMO_SIZE = 100_000  #: predictions remembered (by their inputs) before the memo restarts
 
 
 def cell_offsets(field: int) -> list[tuple[int, int]]:
@@ -100,6 +101,7 @@ class Senses:
         "stamp",
         "jump_stamp",
         "jump_answer",
+        "jump_memo",
     )
 
     def __init__(self, field: int) -> None:
@@ -118,6 +120,9 @@ class Senses:
         self.stamp = 0
         self.jump_stamp = -1
         self.jump_answer = False
+        #: answers of :meth:`_predict_jump` by everything it reads: the grid, the player's
+        #: position and speed, each enemy's position and velocity
+        self.jump_memo: dict[tuple, bool] = {}
 
     def attach(self, world: World, grid: TileGrid) -> None:
         self.world = world
@@ -211,12 +216,28 @@ class Senses:
         when its box meets an enemy's (each assumed to keep walking at its speed, turning
         never) from the side or below during the flight or the ``LANDING_MARGIN`` seconds
         after landing; landing on an enemy from above is a stomp, which is safe. Cached per
-        control period."""
+        control period, and remembered by its inputs: the episodes of one level under trees
+        that act alike for a while pass the same states again."""
         if self.jump_stamp == self.stamp:
             return self.jump_answer
-        self.jump_answer = self._predict_jump()
+        w = self.world
+        key = (
+            self.grid,
+            w.px,
+            w.py,
+            w.player.velocity.x,
+            tuple([(e.x, e.y, e.speed * e.direction) for e in w.enemies]),
+        )
+        memo = self.jump_memo
+        answer = memo.get(key)
+        if answer is None:
+            answer = self._predict_jump()
+            if len(memo) >= JUMP_MEMO_SIZE:
+                memo.clear()
+            memo[key] = answer
+        self.jump_answer = answer
         self.jump_stamp = self.stamp
-        return self.jump_answer
+        return answer
 
     def _predict_jump(self) -> bool:
         w = self.world

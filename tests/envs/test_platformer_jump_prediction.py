@@ -186,3 +186,59 @@ def test_an_enemy_walking_into_the_landing_is_seen_to_the_same_last_step(speed):
         turns.append(expected)
     senses.world = real
     assert False in turns and True in turns
+
+
+def ask(senses, state) -> bool:
+    """jump_lands_safe in a new control period (the per-period cache out of the way)."""
+    senses.world = state
+    senses.stamp += 1
+    return senses.jump_lands_safe()
+
+
+@pytest.mark.parametrize("part", ["px", "py", "vx", "enemy_x", "enemy_y", "direction", "grid"])
+def test_the_remembered_answer_is_never_that_of_a_state_that_differs_in_one_input(part):
+    env = PlatformerEnv(difficulty=5, predictive=True)
+    rng = random.Random(part)
+    senses = env._senses
+    env.reset(seed=1)
+    real, grid = senses.world, senses.grid
+    other = PlatformerEnv(difficulty=5, predictive=True)
+    other.reset(seed=2)
+
+    def changed(state):
+        s = SimpleNamespace(**vars(state))
+        s.enemies = [SimpleNamespace(**vars(e)) for e in state.enemies]
+        s.player = SimpleNamespace(velocity=SimpleNamespace(x=state.player.velocity.x))
+        e = s.enemies[0] if s.enemies else None
+        if part == "px":
+            s.px += rng.uniform(-2, 2)
+        elif part == "py":
+            s.py += rng.uniform(-1, 2)
+        elif part == "vx":
+            s.player.velocity.x = rng.uniform(-3, 11)
+        elif e is not None and part == "enemy_x":
+            e.x += rng.uniform(-2, 2)
+        elif e is not None and part == "enemy_y":
+            e.y += rng.uniform(-1, 1)
+        elif e is not None and part == "direction":
+            e.direction = -e.direction
+        return s
+
+    differ = 0
+    for _ in range(400):
+        a = random_state(rng, env)
+        b = changed(a)
+        grid_b = other._senses.grid if part == "grid" else grid
+        senses.grid, senses.world = grid, a
+        want_a = reference_prediction(senses)
+        senses.grid = grid_b
+        senses.world = b
+        want_b = reference_prediction(senses)
+        senses.grid = grid
+        assert ask(senses, a) == want_a
+        senses.grid = grid_b
+        assert ask(senses, b) == want_b
+        assert ask(senses, b) == want_b  # remembered now
+        differ += want_a != want_b
+    senses.world, senses.grid = real, grid
+    assert differ  # the inputs told apart did change the answer
