@@ -154,16 +154,30 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 50-75 min on 2 cores",
     ),
-    "platformer_failures_study": Reference(
+    "platformer_champion_study": Reference(
         about="the platformer default, the greedy learner from the actions, screened where "
-        "its trees fail: experiments/platformer.toml, 10 seeds",
+        "its trees fail, new climbs from the champion chosen on 200 validation levels: "
+        "experiments/platformer.toml, 10 seeds",
+        path="platformer_champion_study",
+        commands=(
+            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
+            + ("--threshold", "2500", "--set", "learner.restart_from=champion")
+            + ("--set", "evaluation.validation_episodes=200")
+            + ("--set", "name=platformer_champion_v200", "--out", "{out}", "-q"),
+        ),
+        cost="about 45 min on 2 cores",
+    ),
+    "platformer_failures_study": Reference(
+        about="the greedy learner from the actions, screened where its trees fail, new "
+        "climbs from the actions, the champion chosen on 30 validation levels: 10 seeds",
         path="platformer_failures_study",
         commands=(
             ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
             + ("--threshold", "2500", "--set", "learner.screen=failures")
+            + ("--set", "learner.restart_from=init", "--set", "evaluation.validation_episodes=30")
             + ("--set", "name=platformer_failures", "--out", "{out}", "-q"),
         ),
-        cost="about 75 min on 2 cores",
+        cost="about 75 min on 2 cores (before the jump memo)",
     ),
     "platformer_default_study": Reference(
         about="the greedy learner from the actions with last_rule, screened on the first "
@@ -171,7 +185,9 @@ REFERENCES: dict[str, Reference] = {
         path="platformer_default_study",
         commands=(
             ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
-            + ("--threshold", "2500", "--set", "learner.screen=first", "--out", "{out}", "-q"),
+            + ("--threshold", "2500", "--set", "learner.screen=first")
+            + ("--set", "learner.restart_from=init", "--set", "evaluation.validation_episodes=30")
+            + ("--out", "{out}", "-q"),
         ),
         cost="about 60 min on 2 cores",
     ),
