@@ -430,7 +430,7 @@ class Evolution:
             text = to_text(to_tree(ind))
             if text not in texts and len(first) <= self.conf.learner.beam:
                 texts.add(text)
-                first.append(self.cls(ind))
+                first.append(self.cls(ind))  # a new individual: its fitness not yet valid
         return first
 
     def _beam(self, width: int, population: list[Any] | None = None) -> list[Any]:

@@ -57,21 +57,23 @@ def main(argv: list[str] | None = None) -> None:
         return predict(self)
 
     Senses._predict_jump = counted
-    best: dict[str, float] = {}
-    results: dict[str, list[float]] = {}
-    asked = 0
-    for _ in range(args.repeat):
-        for way in ("plain", "memo"):
-            env._senses.jump_memo = _Forget() if way == "plain" else {}
-            computed[0] = 0
-            t = time.perf_counter()
-            results[way] = [run_episode(env, t_, s).fitness for t_ in trees for s in seeds]
-            best[way] = min(best.get(way, float("inf")), time.perf_counter() - t)
-            if way == "plain":
-                asked = computed[0]
-            else:
-                kept = computed[0]
-    Senses._predict_jump = predict
+    try:
+        best: dict[str, float] = {}
+        results: dict[str, list[float]] = {}
+        asked = 0
+        for _ in range(args.repeat):
+            for way in ("plain", "memo"):
+                env._senses.jump_memo = _Forget() if way == "plain" else {}
+                computed[0] = 0
+                t = time.perf_counter()
+                results[way] = [run_episode(env, t_, s).fitness for t_ in trees for s in seeds]
+                best[way] = min(best.get(way, float("inf")), time.perf_counter() - t)
+                if way == "plain":
+                    asked = computed[0]
+                else:
+                    kept = computed[0]
+    finally:
+        Senses._predict_jump = predict
     if results["plain"] != results["memo"]:
         raise SystemExit("the memo changed a fitness")
     print(f"{len(results['memo'])} episodes ({len(trees)} neighbours x {len(seeds)} levels)")

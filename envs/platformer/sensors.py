@@ -120,8 +120,9 @@ class Senses:
         self.stamp = 0
         self.jump_stamp = -1
         self.jump_answer = False
-        #: answers of :meth:`_predict_jump` by everything it reads: the grid, the player's
-        #: position and speed, each enemy's position and velocity
+        #: answers of :meth:`_predict_jump` by everything it reads that can change: the grid,
+        #: the player's position and speed, each enemy's position and velocity (the physics
+        #: parameters and the time step are the env's own, fixed at its construction)
         self.jump_memo: dict[tuple, bool] = {}
 
     def attach(self, world: World, grid: TileGrid) -> None:

@@ -195,50 +195,114 @@ def ask(senses, state) -> bool:
     return senses.jump_lands_safe()
 
 
-@pytest.mark.parametrize("part", ["px", "py", "vx", "enemy_x", "enemy_y", "direction", "grid"])
+def copy_state(state, part=None, value=None, k=0):
+    """``state`` with one input set to ``value``: px, py, vx, or enemy ``k``'s x, y or
+    direction."""
+    s = SimpleNamespace(**vars(state))
+    s.enemies = [SimpleNamespace(**vars(e)) for e in state.enemies]
+    s.player = SimpleNamespace(velocity=SimpleNamespace(x=state.player.velocity.x))
+    if part in ("px", "py"):
+        setattr(s, part, value)
+    elif part == "vx":
+        s.player.velocity.x = value
+    elif part is not None:
+        setattr(s.enemies[k], {"enemy_x": "x", "enemy_y": "y"}.get(part, part), value)
+    return s
+
+
+def input_of(state, part, k=0):
+    if part in ("px", "py"):
+        return getattr(state, part)
+    if part == "vx":
+        return state.player.velocity.x
+    return getattr(state.enemies[k], {"enemy_x": "x", "enemy_y": "y"}.get(part, part))
+
+
+@pytest.mark.parametrize("part", ["px", "py", "vx", "enemy_x", "enemy_y", "direction"])
 def test_the_remembered_answer_is_never_that_of_a_state_that_differs_in_one_input(part):
+    # pairs of states that differ in one input and get different answers, then the same
+    # pairs brought within 1e-9 of each other by bisection: asked in turn, each gets its own
     env = PlatformerEnv(difficulty=5, predictive=True)
     rng = random.Random(part)
     senses = env._senses
     env.reset(seed=1)
-    real, grid = senses.world, senses.grid
-    other = PlatformerEnv(difficulty=5, predictive=True)
-    other.reset(seed=2)
+    real = senses.world
 
-    def changed(state):
-        s = SimpleNamespace(**vars(state))
-        s.enemies = [SimpleNamespace(**vars(e)) for e in state.enemies]
-        s.player = SimpleNamespace(velocity=SimpleNamespace(x=state.player.velocity.x))
-        e = s.enemies[0] if s.enemies else None
-        if part == "px":
-            s.px += rng.uniform(-2, 2)
-        elif part == "py":
-            s.py += rng.uniform(-1, 2)
-        elif part == "vx":
-            s.player.velocity.x = rng.uniform(-3, 11)
-        elif e is not None and part == "enemy_x":
-            e.x += rng.uniform(-2, 2)
-        elif e is not None and part == "enemy_y":
-            e.y += rng.uniform(-1, 1)
-        elif e is not None and part == "direction":
-            e.direction = -e.direction
-        return s
+    def truth(state):
+        senses.world = state
+        return reference_prediction(senses)
 
-    differ = 0
-    for _ in range(400):
+    close = 0
+    for _ in range(300):
         a = random_state(rng, env)
-        b = changed(a)
-        grid_b = other._senses.grid if part == "grid" else grid
-        senses.grid, senses.world = grid, a
-        want_a = reference_prediction(senses)
-        senses.grid = grid_b
-        senses.world = b
-        want_b = reference_prediction(senses)
-        senses.grid = grid
-        assert ask(senses, a) == want_a
-        senses.grid = grid_b
-        assert ask(senses, b) == want_b
-        assert ask(senses, b) == want_b  # remembered now
-        differ += want_a != want_b
-    senses.world, senses.grid = real, grid
-    assert differ  # the inputs told apart did change the answer
+        k = rng.randrange(len(a.enemies)) if a.enemies else None
+        if (part.startswith("enemy") or part == "direction") and k is None:
+            continue
+        lo = input_of(a, part, k or 0)
+        step = rng.uniform(-2, 2) * rng.choice((1.0, 0.1))
+        hi = -lo if part == "direction" else lo + step
+        b = copy_state(a, part, hi, k or 0)
+        want_a, want_b = truth(a), truth(b)
+        assert (ask(senses, a), ask(senses, b), ask(senses, b)) == (want_a, want_b, want_b)
+        if want_a == want_b or part == "direction":
+            continue
+        for _ in range(60):  # bisect to a pair of states 1e-9 apart with different answers
+            mid = 0.5 * (lo + hi)
+            if truth(copy_state(a, part, mid, k or 0)) == want_a:
+                lo = mid
+            else:
+                hi = mid
+            if abs(hi - lo) < 1e-9:
+                break
+        a, b = copy_state(a, part, lo, k or 0), copy_state(a, part, hi, k or 0)
+        want_a, want_b = truth(a), truth(b)
+        assert want_a != want_b
+        senses.jump_memo.clear()
+        assert (ask(senses, a), ask(senses, b)) == (want_a, want_b)
+        close += 1
+    senses.world = real
+    assert close or part == "direction"
+
+
+def test_a_remembered_answer_is_never_that_of_another_level():
+    env = PlatformerEnv(difficulty=5, predictive=True)
+    other = PlatformerEnv(difficulty=5, predictive=True)
+    rng = random.Random(3)
+    senses = env._senses
+    env.reset(seed=1)
+    other.reset(seed=2)
+    grids = (senses.grid, other._senses.grid)
+    real = senses.world
+    differ = 0
+    for _ in range(300):
+        state = random_state(rng, env)
+        want = []
+        for g in grids:
+            senses.grid, senses.world = g, state
+            want.append(reference_prediction(senses))
+        got = []
+        for g in grids:
+            senses.grid = g
+            got.append(ask(senses, state))
+        assert got == want
+        differ += want[0] != want[1]
+    senses.world, senses.grid = real, grids[0]
+    assert differ
+
+
+def test_the_memo_starts_over_when_full_and_its_answers_stay_right(monkeypatch):
+    from evobt.envs.platformer import sensors
+
+    monkeypatch.setattr(sensors, "JUMP_MEMO_SIZE", 3)
+    env = PlatformerEnv(difficulty=2, predictive=True)
+    rng = random.Random(5)
+    senses = env._senses
+    env.reset(seed=0)
+    real = senses.world
+    states = [random_state(rng, env) for _ in range(20)]
+    for state in states + states[::-1]:
+        senses.world = state
+        want = reference_prediction(senses)
+        assert ask(senses, state) == want
+        assert len(senses.jump_memo) <= 3
+    senses.world = real

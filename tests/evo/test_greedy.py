@@ -510,8 +510,23 @@ def test_restart_from_champion_climbs_on_from_the_champion_and_the_stuck_beam():
     assert first[0] == seen["champion"]
     assert first[1:] == [t for t in seen["stuck"] if t != seen["champion"]][: len(first) - 1]
     assert len(first) == 1 + evo.conf.learner.beam
-    # scored on the new climb's levels, none of the initial population's random trees
-    assert all(len(i.cases) == evo.conf.evaluation.train_episodes for i in evo.population)
+    # scored anew on the new climb's levels (not the stuck climb's scores carried over)
+    from evobt.evo.backends import SerialBackend
+    from evobt.evo.evaluation import FitnessCache, evaluate_trees
+
+    trees = [to_tree(i) for i in evo.population]
+    results, _, _ = evaluate_trees(
+        trees, evo.train_seeds(g), evo.env_spec, SerialBackend(), FitnessCache()
+    )
+    assert [tuple(i.cases) for i in evo.population] == [r.per_episode for r in results]
+    old, _, _ = evaluate_trees(
+        trees,
+        evo.train_seeds(g, evo.logbook[-2]["climb"]),
+        evo.env_spec,
+        SerialBackend(),
+        FitnessCache(),
+    )
+    assert [r.per_episode for r in old] != [r.per_episode for r in results]
     assert not set(first[1:]) & {to_text(to_tree(i)) for i in evo._breed_first(restart=True)}
 
 
