@@ -167,6 +167,18 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 45 min on 2 cores",
     ),
+    "platformer_v200_ablation": Reference(
+        about="the platformer default's ablation: new climbs from the actions, the champion "
+        "chosen on 200 validation levels, 5 seeds",
+        path="platformer_v200_ablation",
+        commands=(
+            ("study", "experiments/platformer.toml", "--seeds", "5", "--workers", "2")
+            + ("--threshold", "2500", "--set", "learner.restart_from=init")
+            + ("--set", "evaluation.validation_episodes=200")
+            + ("--set", "name=platformer_v200", "--out", "{out}", "-q"),
+        ),
+        cost="about 30 min on 2 cores",
+    ),
     "platformer_failures_study": Reference(
         about="the greedy learner from the actions, screened where its trees fail, new "
         "climbs from the actions, the champion chosen on 30 validation levels: 10 seeds",
