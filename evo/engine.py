@@ -423,15 +423,13 @@ class Evolution:
         champion so far (without validation episodes, the hall of fame's best), then the
         ``beam`` best behaviours of the stuck climb's last step, other trees than it, unscored
         (the new climb has new levels)."""
+        width = self.conf.learner.beam
         best = parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
-        first = [self.cls(self.var.genome(best))]
-        texts = {to_text(best)}
-        for ind in self._beam(len(stuck), stuck):
-            text = to_text(to_tree(ind))
-            if text not in texts and len(first) <= self.conf.learner.beam:
-                texts.add(text)
-                first.append(self.cls(ind))  # a new individual: its fitness not yet valid
-        return first
+        text = to_text(best)
+        # distinct behaviours have distinct texts: of width + 1, at most one is the champion's;
+        # self.cls makes new individuals, their fitness not yet valid
+        others = [self.cls(i) for i in self._beam(width + 1, stuck) if to_text(to_tree(i)) != text]
+        return [self.cls(self.var.genome(best)), *others[:width]]
 
     def _beam(self, width: int, population: list[Any] | None = None) -> list[Any]:
         """Copies of the ``width`` best trees of distinct behaviours (trees that score alike on

@@ -71,6 +71,26 @@ def _study(name: str, threshold: str) -> Reference:
     )
 
 
+#: the settings of experiments/platformer.toml before new climbs from the champion
+_BEFORE_CHAMPION = ("learner.restart_from=init", "evaluation.validation_episodes=30")
+
+
+def _platformer_default(
+    about: str, path: str, seeds: int, sets: tuple[str, ...], cost: str
+) -> Reference:
+    """A study of experiments/platformer.toml with ``--set`` overrides."""
+    overrides = tuple(x for s in sets for x in ("--set", s))
+    return Reference(
+        about=about,
+        path=path,
+        commands=(
+            ("study", "experiments/platformer.toml", "--seeds", str(seeds), "--workers", "2")
+            + ("--threshold", "2500", *overrides, "--out", "{out}", "-q"),
+        ),
+        cost=cost,
+    )
+
+
 def _regions() -> Reference:
     from evobt.envs.fetch.scenarios import BATTERY_GUARDED_TREE, LECTURE_TREE
 
@@ -154,54 +174,39 @@ REFERENCES: dict[str, Reference] = {
         ),
         cost="about 50-75 min on 2 cores",
     ),
-    "platformer_champion_study": Reference(
-        about="the platformer default, the greedy learner from the actions, screened where "
-        "its trees fail, new climbs from the champion chosen on 200 validation levels: "
+    "platformer_champion_study": _platformer_default(
+        "the platformer default, the greedy learner from the actions, screened where its "
+        "trees fail, new climbs from the champion chosen on 200 validation levels: "
         "experiments/platformer.toml, 10 seeds",
-        path="platformer_champion_study",
-        commands=(
-            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
-            + ("--threshold", "2500", "--set", "learner.restart_from=champion")
-            + ("--set", "evaluation.validation_episodes=200")
-            + ("--set", "name=platformer_champion_v200", "--out", "{out}", "-q"),
-        ),
-        cost="about 45 min on 2 cores",
+        "platformer_champion_study",
+        10,
+        ("learner.restart_from=champion", "evaluation.validation_episodes=200")
+        + ("name=platformer_champion_v200",),
+        "about 50 min on 2 cores",
     ),
-    "platformer_v200_ablation": Reference(
-        about="the platformer default's ablation: new climbs from the actions, the champion "
-        "chosen on 200 validation levels, 5 seeds",
-        path="platformer_v200_ablation",
-        commands=(
-            ("study", "experiments/platformer.toml", "--seeds", "5", "--workers", "2")
-            + ("--threshold", "2500", "--set", "learner.restart_from=init")
-            + ("--set", "evaluation.validation_episodes=200")
-            + ("--set", "name=platformer_v200", "--out", "{out}", "-q"),
-        ),
-        cost="about 30 min on 2 cores",
+    "platformer_v200_ablation": _platformer_default(
+        "the platformer default's ablation: new climbs from the actions, the champion chosen "
+        "on 200 validation levels, 5 seeds",
+        "platformer_v200_ablation",
+        5,
+        ("learner.restart_from=init", "evaluation.validation_episodes=200", "name=platformer_v200"),
+        "about 35 min on 2 cores",
     ),
-    "platformer_failures_study": Reference(
-        about="the greedy learner from the actions, screened where its trees fail, new "
-        "climbs from the actions, the champion chosen on 30 validation levels: 10 seeds",
-        path="platformer_failures_study",
-        commands=(
-            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
-            + ("--threshold", "2500", "--set", "learner.screen=failures")
-            + ("--set", "learner.restart_from=init", "--set", "evaluation.validation_episodes=30")
-            + ("--set", "name=platformer_failures", "--out", "{out}", "-q"),
-        ),
-        cost="about 75 min on 2 cores (before the jump memo)",
+    "platformer_failures_study": _platformer_default(
+        "the greedy learner from the actions, screened where its trees fail, new climbs from "
+        "the actions, the champion chosen on 30 validation levels: 10 seeds",
+        "platformer_failures_study",
+        10,
+        ("learner.screen=failures", *_BEFORE_CHAMPION, "name=platformer_failures"),
+        "about 75 min on 2 cores (before the jump memo)",
     ),
-    "platformer_default_study": Reference(
-        about="the greedy learner from the actions with last_rule, screened on the first "
-        "levels (the platformer default before screen = 'failures'): 10 seeds",
-        path="platformer_default_study",
-        commands=(
-            ("study", "experiments/platformer.toml", "--seeds", "10", "--workers", "2")
-            + ("--threshold", "2500", "--set", "learner.screen=first")
-            + ("--set", "learner.restart_from=init", "--set", "evaluation.validation_episodes=30")
-            + ("--out", "{out}", "-q"),
-        ),
-        cost="about 60 min on 2 cores",
+    "platformer_default_study": _platformer_default(
+        "the greedy learner from the actions with last_rule, screened on the first levels "
+        "(the platformer default before screen = 'failures'): 10 seeds",
+        "platformer_default_study",
+        10,
+        ("learner.screen=first", *_BEFORE_CHAMPION),
+        "about 60 min on 2 cores",
     ),
     "platformer_greedy_actions_study": Reference(
         about="the greedy learner from the actions, 12 steps: "
