@@ -92,6 +92,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "restart_levels"), False),
     (("learner", "screen"), "first"),
     (("learner", "restart_from"), "init"),
+    (("learner", "patience_on"), "training"),
 )
 
 

@@ -153,6 +153,13 @@ SCHEMA: dict[str, Any] = {
             "stuck climb's beam, on the new climb's levels)",
             choices=("init", "champion"),
         ),
+        "patience_on": Key(
+            str,
+            "training",
+            "'training' or 'validation' (greedy, with restarts: a climb is stuck when its best "
+            "training objective, or the validation champion, has not grown for patience steps)",
+            choices=("training", "validation"),
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -430,6 +437,14 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: learner.restart_from = 'champion' needs learner.restart_levels = true "
             "(on the same levels the champion would climb the same way again)"
+        )
+    if greedy and learner["patience_on"] == "validation" and not (
+        learner["restarts"] and ev["validation_episodes"]
+    ):
+        raise ConfigError(
+            f"{source}: learner.patience_on = 'validation' needs learner.restarts = true and "
+            "evaluation.validation_episodes > 0 (a climb is stuck when the champion on the "
+            "validation levels has not grown)"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

@@ -398,11 +398,20 @@ class Evolution:
         evals, hits = evals + e2, hits + h2
         episodes += e2 * len(seeds)
         climb = self._climb()
-        if lc.restarts and self._stuck(nxt, evals):
+        scored = evals
+        # with patience_on = "validation" the champion sees this step's trees before the
+        # stuck test, which asks whether they made a new one
+        champion_seen = lc.restarts and lc.patience_on == "validation"
+        if champion_seen:
+            e4, h4 = self._update_champion(nxt)
+            evals, hits = evals + e4, hits + h4
+            episodes += e4 * len(self.validation_seeds)
+        restart = lc.restarts and self._stuck(nxt, scored)
+        if restart:
             # start a new climb from a new first population; the hall of fame and the
             # champion see this step's trees first (its scores are spent, and counted)
             self.hof.update(nxt)
-            if self.validation_seeds:
+            if self.validation_seeds and not champion_seen:
                 e4, h4 = self._update_champion(nxt)
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
@@ -416,7 +425,13 @@ class Evolution:
         self.population = nxt
         self._climb_now = climb
         self.generation = g
-        self._record(evals, hits, time.perf_counter() - start, episodes=episodes)
+        self._record(
+            evals,
+            hits,
+            time.perf_counter() - start,
+            episodes=episodes,
+            champion_seen=champion_seen and not restart,
+        )
 
     def _champion_start(self, stuck: list[Any]) -> list[Any]:
         """A new climb's first population with ``learner.restart_from = "champion"``: the
@@ -544,12 +559,21 @@ class Evolution:
 
     def _stuck(self, population: list[Any], evals: int) -> bool:
         """Whether a greedy climb is stuck: nothing new was scored, or its best objective has
-        not grown for ``learner.patience`` steps (this one included)."""
+        not grown for ``learner.patience`` steps (this one included). With ``patience_on =
+        "validation"``, the validation champion's objective instead (over all climbs; the
+        champion has seen ``population``): a climb that finds no better tree on the
+        validation levels is stuck, however well it does on its training levels."""
         if not evals:
             return True
         climb = self._climb()
-        history = [r["best_objective"] for r in self.logbook if r.get("climb", 0) == climb]
-        history.append(max(i.fitness.values[0] for i in population))
+        rows = [r for r in self.logbook if r.get("climb", 0) == climb]
+        if self.conf.learner.patience_on == "validation":
+            cost = self.conf.selection.parsimony
+            history = [r["validation_best"] - cost * r["champion_size"] for r in rows]
+            history.append(self.champion[1])
+        else:
+            history = [r["best_objective"] for r in rows]
+            history.append(max(i.fitness.values[0] for i in population))
         k = self.conf.learner.patience
         return len(history) > k and max(history[-k:]) <= history[-k - 1]
 
@@ -649,7 +673,17 @@ class Evolution:
             return max(self.population, key=lambda i: (i.fitness.values[0], -len(i)))
         return tools.selBest(self.population, 1)[0]
 
-    def _record(self, evals: int, hits: int, seconds: float, episodes: int | None = None) -> None:
+    def _record(
+        self,
+        evals: int,
+        hits: int,
+        seconds: float,
+        episodes: int | None = None,
+        champion_seen: bool = False,
+    ) -> None:
+        """Log the generation just made, write its record and checkpoint. With validation
+        episodes, the champion sees the population first (unless ``champion_seen``: it has,
+        and those evaluations are in ``evals``)."""
         self.hof.update(self.population)
         if self.pareto is not None:
             self.pareto.update(self.population)
@@ -662,9 +696,10 @@ class Evolution:
         if episodes is None:
             episodes = evals * self.conf.evaluation.train_episodes
         if self.validation_seeds:
-            v_evals, v_hits = self._update_champion()
-            evals, hits = evals + v_evals, hits + v_hits
-            episodes += v_evals * len(self.validation_seeds)
+            if not champion_seen:
+                v_evals, v_hits = self._update_champion()
+                evals, hits = evals + v_evals, hits + v_hits
+                episodes += v_evals * len(self.validation_seeds)
             text, _objective, v_fitness = self.champion
             best_tree = parse(text)
             champion_row = {

@@ -337,10 +337,17 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
             ("learner", "restart_levels"),
             ("learner", "screen"),
             ("learner", "restart_from"),
+            ("learner", "patience_on"),
         ],
-        [("learner", "restart_levels"), ("learner", "screen"), ("learner", "restart_from")],
-        [("learner", "screen"), ("learner", "restart_from")],  # the evobt of restart_levels
-        [("learner", "restart_from")],  # the evobt of screen, before restart_from
+        [
+            ("learner", "restart_levels"),
+            ("learner", "screen"),
+            ("learner", "restart_from"),
+            ("learner", "patience_on"),
+        ],
+        [("learner", "screen"), ("learner", "restart_from"), ("learner", "patience_on")],
+        [("learner", "restart_from"), ("learner", "patience_on")],  # the evobt of screen
+        [("learner", "patience_on")],  # the evobt of restart_from, before patience_on
     ],
 )
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
