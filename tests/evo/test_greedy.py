@@ -1,5 +1,7 @@
 """learner.kind = "greedy": the decision-list neighbourhood and the engine's greedy steps."""
 
+from dataclasses import replace
+
 import pytest
 from evobt.bt import Fallback, Inverter, Leaf, Sequence, Vocabulary, parse, to_text
 from evobt.evo import runfolder
@@ -411,12 +413,14 @@ def test_a_restart_after_init_actions_climbs_from_random_lists_not_the_actions_a
 def restart_levels(**over):
     """A greedy run whose climbs restart often (patience 1), each on levels of its own."""
     return greedy(
-        seed=2,
-        learner__restarts=True,
-        learner__patience=1,
-        learner__restart_levels=True,
-        evaluation__seed_policy="by_seed",
-        **over,
+        **{
+            "seed": 2,
+            "learner__restarts": True,
+            "learner__patience": 1,
+            "learner__restart_levels": True,
+            "evaluation__seed_policy": "by_seed",
+            **over,
+        }
     )
 
 
@@ -691,3 +695,89 @@ def test_the_champion_sees_a_stuck_steps_trees_before_a_restart_replaces_them():
     restarts = [i for i, c in enumerate(calls) if c == "breed" and i > 0]
     assert restarts  # the run restarted at least once
     assert all(calls[i - 1] == "step" for i in restarts)
+
+
+# -- patience_on = "validation": a climb is stuck when the champion stops growing -------------
+
+
+def validation_patience(**over):
+    return champion_restarts(learner__patience_on="validation", **over)
+
+
+@pytest.mark.parametrize(("patience", "stuck"), [(1, True), (2, True), (3, False)])
+def test_with_patience_on_validation_a_climb_is_stuck_when_the_champion_stops_growing(
+    patience, stuck
+):
+    evo = Evolution(
+        toy_config(**validation_patience(learner__patience=patience)), None, progress=False
+    )
+    evo.run(0)
+    cost = evo.conf.selection.parsimony
+    evo.logbook.clear()
+    # the training best grows every step; the champion grew once, then not for two steps
+    for g, (train, champion) in enumerate(((1.0, 5.0), (2.0, 6.0), (3.0, 6.0))):
+        evo.logbook.record(
+            generation=g,
+            best_objective=train,
+            validation_best=champion + cost * 4,
+            champion_size=4.0,
+            climb=0,
+        )
+    evo.champion = ("a1", 6.0, 6.0 + cost * 4)
+    for ind in evo.population:
+        ind.fitness.values = (4.0,)
+    assert evo._stuck(evo.population, evals=10) is stuck
+    evo.champion = ("a1", 6.5, 6.5 + cost * 4)  # this step made a new champion
+    assert not evo._stuck(evo.population, evals=10)
+    assert evo._stuck(evo.population, evals=0)  # nothing new scored: always stuck
+    # the same history read on training objectives: they grew, so not stuck
+    evo.conf = replace(evo.conf, learner=replace(evo.conf.learner, patience_on="training"))
+    evo.champion = ("a1", 6.0, 6.0 + cost * 4)
+    assert not evo._stuck(evo.population, evals=10)
+
+
+def test_with_patience_on_validation_each_step_scores_its_validation_candidates_once():
+    evo = Evolution(toy_config(**validation_patience()), None, progress=False)
+    calls = []
+    champion = evo._update_champion
+
+    def spy(population=None):
+        calls.append(len(evo.logbook))  # the step under way: the rows logged before it
+        return champion(population)
+
+    evo._update_champion = spy
+    evo.run(6)
+    restarts = {
+        r["generation"]
+        for r, before in zip(list(evo.logbook)[1:], evo.logbook, strict=False)
+        if r["climb"] != before["climb"]
+    }
+    assert restarts  # the run restarted at least once
+    # the stuck test's call, and after a restart the new climb's population's, only
+    assert calls.count(0) == 1  # the first population
+    for g in range(1, 7):
+        assert calls.count(g) == (2 if g in restarts else 1), (g, calls)
+
+
+def test_with_patience_on_validation_the_run_resumes_like_left_alone(tmp_path):
+    over = validation_patience()
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    assert len({r["climb"] for r in log_without_time(whole)}) >= 2
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        ({"learner__restarts": True}, "learner.patience_on = 'validation' needs"),
+        ({"evaluation__validation_episodes": 2}, "learner.patience_on = 'validation' needs"),
+        ({"learner__patience_on": "held_out"}, r"learner.patience_on.*'training' or 'validation'"),
+    ],
+)
+def test_bad_patience_on_names_the_key_and_what_it_needs(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**{**greedy(learner__patience_on="validation"), **over})
+    toy_config(**validation_patience())  # restarts and validation levels: fine
