@@ -438,8 +438,10 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.restart_from = 'champion' needs learner.restart_levels = true "
             "(on the same levels the champion would climb the same way again)"
         )
-    if greedy and learner["patience_on"] == "validation" and not (
-        learner["restarts"] and ev["validation_episodes"]
+    if (
+        greedy
+        and learner["patience_on"] == "validation"
+        and not (learner["restarts"] and ev["validation_episodes"])
     ):
         raise ConfigError(
             f"{source}: learner.patience_on = 'validation' needs learner.restarts = true and "
