@@ -93,6 +93,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "screen"), "first"),
     (("learner", "restart_from"), "init"),
     (("learner", "patience_on"), "training"),
+    (("learner", "reorder"), False),
 )
 
 

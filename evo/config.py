@@ -122,6 +122,11 @@ SCHEMA: dict[str, Any] = {
             False,
             "true or false (greedy: also split a rule in two, 'a only when lit, else b')",
         ),
+        "reorder": Key(
+            bool,
+            False,
+            "true or false (greedy: also move a rule to another place in the list)",
+        ),
         "max_conditions": Key(
             int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
         ),

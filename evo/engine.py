@@ -483,6 +483,7 @@ class Evolution:
                 max_rules=lc.max_rules,
                 last_rule=lc.last_rule,
                 refine=lc.refine,
+                reorder=lc.reorder,
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,
             ):

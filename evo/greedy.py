@@ -16,7 +16,10 @@ tries every tree one edit away (:func:`neighbours`):
   by ``(-> lits b)`` ("a only when lit, else b"), and so does the default action ``a``
   (``(-> lit a)``, then the default ``b``). The platformer's "jump where the jump lands
   safely, else walk on" is one such edit from "jump at every obstacle"; as two edits the
-  first (the guard alone) scores worse.
+  first (the guard alone) scores worse;
+* with ``reorder``, a rule moved to another place in the list (order decides which rule
+  answers a situation that several match: "walk on where the jump would not land" helps only
+  in front of the rule that jumps at every obstacle). These come last.
 
 The engine (:mod:`evobt.evo.engine`) keeps the ``beam`` best trees of each step and tries all
 their neighbours in the next, so a first choice that only looks best (a standing jump
@@ -89,6 +92,7 @@ def _edits(
     inverter: bool,
     last_rule: bool,
     refine: bool = False,
+    reorder: bool = False,
 ) -> Iterator[Node]:
     rules, default = split(tree)
     signs = (False, True) if inverter else (False,)
@@ -125,6 +129,12 @@ def _edits(
             yield join(rules, Leaf(a))
     if refine and len(rules) < max_rules:
         yield from _refinements(rules, default, vocabulary, literals, max_conditions)
+    if reorder:
+        for i, rule in enumerate(rules):
+            rest = rules[:i] + rules[i + 1 :]
+            for j in range(len(rules)):
+                if j != i:
+                    yield join((*rest[:j], rule, *rest[j:]), default)
 
 
 def _refinements(
@@ -167,15 +177,19 @@ def neighbours(
     inverter: bool = True,
     last_rule: bool = False,
     refine: bool = False,
+    reorder: bool = False,
 ) -> list[Node]:
     """Every tree one edit away from ``tree`` (module docstring), each once, in a fixed order
     (rule insertions first), without ``tree`` itself. ``max_rules`` bounds the rules in front
     of the default, ``max_conditions`` the literals of a rule; ``inverter`` offers ``(not c)``;
     ``last_rule`` also inserts each new rule just before the default (an "otherwise, if");
-    ``refine`` adds the rule splits (last in the order)."""
+    ``refine`` adds the rule splits, then ``reorder`` the moves of a rule to another place
+    (last in the order)."""
     seen = {to_text(tree)}
     out = []
-    for t in _edits(tree, vocabulary, max_rules, max_conditions, inverter, last_rule, refine):
+    for t in _edits(
+        tree, vocabulary, max_rules, max_conditions, inverter, last_rule, refine, reorder
+    ):
         text = to_text(t)
         if text not in seen:
             seen.add(text)

@@ -120,15 +120,49 @@ decision_list = st.builds(
 
 
 @settings(max_examples=60, deadline=None)
-@given(decision_list, st.booleans())
-def test_every_neighbour_is_a_valid_tree_one_edit_away_and_listed_once(tree, refine):
-    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3, refine=refine)
+@given(decision_list, st.booleans(), st.booleans())
+def test_every_neighbour_is_a_valid_tree_one_edit_away_and_listed_once(tree, refine, reorder):
+    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3, refine=refine, reorder=reorder)
     assert len(set(texts(got))) == len(got)
     assert to_text(tree) not in texts(got)
     rules, _default = split(tree)
     for t in got:
         assert is_valid(t, VOCAB)
         assert abs(len(split(t)[0]) - len(rules)) <= 1
+
+
+def test_reorder_moves_each_rule_to_every_other_place_and_adds_only_those_at_the_end():
+    tree = parse("(? (-> c1 a1) (-> c2 a2) (-> (not c3) a1) a2)")
+    plain = texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3))
+    moved = texts(neighbours(tree, VOCAB, max_rules=3, max_conditions=3, reorder=True))
+    assert moved[: len(plain)] == plain  # the other edits first, in their order
+    a, b, c = "(-> c1 a1)", "(-> c2 a2)", "(-> (not c3) a1)"
+    orders = [(b, a, c), (b, c, a), (a, c, b), (c, a, b)]  # 3! - 1 orders but (c, b, a)
+    assert moved[len(plain) :] == [f"(? {x} {y} {z} a2)" for x, y, z in orders]
+    assert not set(moved[len(plain) :]) & set(plain)
+    one = parse("(? (-> c1 a1) a2)")  # one rule: nowhere to move it
+    assert texts(neighbours(one, VOCAB, max_rules=3, max_conditions=3, reorder=True)) == texts(
+        neighbours(one, VOCAB, max_rules=3, max_conditions=3)
+    )
+
+
+def test_with_reorder_a_greedy_step_tries_its_beam_trees_with_a_rule_moved():
+    tree_text = "(? (-> {c0} {a0}) (-> {c1} {a1}) {a0})"
+    moved_text = "(? (-> {c1} {a1}) (-> {c0} {a0}) {a0})"
+
+    def candidates(reorder):
+        over = greedy(population__size=4, seed=1, learner__reorder=reorder)
+        evo = Evolution(toy_config(**over), None, progress=False)
+        c, a = evo.vocabulary.conditions, evo.vocabulary.actions
+        names = {"c0": c[0], "c1": c[1], "a0": a[0], "a1": a[1]}
+        beam = [evo.cls(evo.var.genome(parse(tree_text.format(**names))))]
+        got, _parents = evo._greedy_candidates(beam)
+        return {to_text(to_tree(i)) for i in got}, moved_text.format(**names)
+
+    got, moved = candidates(True)
+    assert moved in got
+    got, moved = candidates(False)
+    assert moved not in got
 
 
 # -- the engine -----------------------------------------------------------------------------
@@ -340,16 +374,24 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
             ("learner", "screen"),
             ("learner", "restart_from"),
             ("learner", "patience_on"),
+            ("learner", "reorder"),
         ],
         [
             ("learner", "restart_levels"),
             ("learner", "screen"),
             ("learner", "restart_from"),
             ("learner", "patience_on"),
+            ("learner", "reorder"),
         ],
-        [("learner", "screen"), ("learner", "restart_from"), ("learner", "patience_on")],
-        [("learner", "restart_from"), ("learner", "patience_on")],  # the evobt of screen
-        [("learner", "patience_on")],  # the evobt of restart_from, before patience_on
+        [
+            ("learner", "screen"),
+            ("learner", "restart_from"),
+            ("learner", "patience_on"),
+            ("learner", "reorder"),
+        ],
+        [("learner", "restart_from"), ("learner", "patience_on"), ("learner", "reorder")],
+        [("learner", "patience_on"), ("learner", "reorder")],  # the evobt of restart_from
+        [("learner", "reorder")],  # the evobt of patience_on, before reorder
     ],
 )
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
