@@ -94,6 +94,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "restart_from"), "init"),
     (("learner", "patience_on"), "training"),
     (("learner", "reorder"), False),
+    (("learner", "beam_on"), "training"),
 )
 
 

@@ -158,6 +158,14 @@ SCHEMA: dict[str, Any] = {
             "stuck climb's beam, on the new climb's levels)",
             choices=("init", "champion"),
         ),
+        "beam_on": Key(
+            str,
+            "training",
+            "'training' or 'validation' (greedy: the beam is the best behaviours by training "
+            "objective, or of the max(beam, validation_candidates) best, the best on the "
+            "validation levels)",
+            choices=("training", "validation"),
+        ),
         "patience_on": Key(
             str,
             "training",
@@ -442,6 +450,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: learner.restart_from = 'champion' needs learner.restart_levels = true "
             "(on the same levels the champion would climb the same way again)"
+        )
+    if greedy and learner["beam_on"] == "validation" and not ev["validation_episodes"]:
+        raise ConfigError(
+            f"{source}: learner.beam_on = 'validation' needs evaluation.validation_episodes "
+            "> 0 (the beam is chosen on the validation levels)"
         )
     if (
         greedy

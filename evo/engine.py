@@ -386,7 +386,10 @@ class Evolution:
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
-        beam = self._beam(lc.beam)
+        if lc.beam_on == "validation":
+            beam, e0, h0 = self._validation_beam(lc.beam)
+        else:
+            beam, e0, h0 = self._beam(lc.beam), 0, 0
         seeds = self.train_seeds(g)
         candidates, parents = self._greedy_candidates(beam)
         candidates, evals, hits, episodes = self._screen(candidates, parents, beam, seeds, g)
@@ -399,6 +402,9 @@ class Evolution:
         episodes += e2 * len(seeds)
         climb = self._climb()
         scored = evals
+        # the beam's validation scores count in this step, after the stuck test's "scored"
+        evals, hits = evals + e0, hits + h0
+        episodes += e0 * len(self.validation_seeds)
         # with patience_on = "validation" the champion sees this step's trees before the
         # stuck test, which asks whether they made a new one
         champion_seen = lc.restarts and lc.patience_on == "validation"
@@ -468,6 +474,18 @@ class Evolution:
             if len(beam) == width:
                 break
         return beam
+
+    def _validation_beam(self, width: int) -> tuple[list[Any], int, int]:
+        """With ``learner.beam_on = "validation"``: of the max(``width``,
+        ``validation_candidates``) best behaviours by training objective (:meth:`_beam`), the
+        ``width`` best by validation objective (ties: the better by training), in that order;
+        the champion sees them too. Returns them with the evaluations and cache hits spent
+        (most are hits: the champion scored the same trees the step before)."""
+        k = max(width, self.conf.evaluation.validation_candidates)
+        pool = self._beam(k)
+        objectives, evals, hits = self._validate([to_tree(i) for i in pool])
+        order = sorted(range(len(pool)), key=lambda i: -objectives[i])
+        return [pool[i] for i in order[:width]], evals, hits
 
     def _greedy_candidates(self, beam: list[Any]) -> tuple[list[Any], list[int]]:
         """Every neighbour of the beam's trees, once, not a beam tree, within the limits; and
@@ -768,17 +786,27 @@ class Evolution:
             picked.setdefault(to_text(tree), tree)
             if len(picked) == k:
                 break
+        _objectives, evals, hits = self._validate(list(picked.values()))
+        return evals, hits
+
+    def _validate(self, trees: list[Node]) -> tuple[list[float], int, int]:
+        """Score ``trees`` on the validation episodes, in order, and make the first of any
+        that beats the champion the champion. Returns their validation objectives (task
+        fitness minus the size cost in single mode), the evaluations (counted in the run's
+        budget) and the cache hits."""
         results, evals, hits = evaluate_trees(
-            list(picked.values()), self.validation_seeds, self.env_spec, self.backend, self.cache
+            trees, self.validation_seeds, self.env_spec, self.backend, self.cache
         )
         cost = 0.0 if self.multi else self.conf.selection.parsimony
-        for (text, tree), res in zip(picked.items(), results, strict=True):
+        objectives = []
+        for tree, res in zip(trees, results, strict=True):
             objective = res.fitness - cost * size(tree)
+            objectives.append(objective)
             if self.champion is None or objective > self.champion[1]:
-                self.champion = (text, objective, res.fitness)
+                self.champion = (to_text(tree), objective, res.fitness)
         self.total_evaluations += evals
         self.validation_evaluations += evals
-        return evals, hits
+        return objectives, evals, hits
 
     def _generation_record(self, best_tree: Node) -> GenerationRecord:
         def ranked(inds: list[Any]) -> list[dict[str, Any]]:

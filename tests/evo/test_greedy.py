@@ -365,34 +365,21 @@ def test_a_run_started_before_the_learner_table_existed_still_resumes(tmp_path):
     assert runfolder.read_log(part)[-1]["generation"] == 3
 
 
+#: the [learner] keys added after the table, in the order they came (each evobt before one
+#: of them wrote none of it and those after)
+LATER_LEARNER_KEYS = [
+    ("learner", "refine"),
+    ("learner", "restart_levels"),
+    ("learner", "screen"),
+    ("learner", "restart_from"),
+    ("learner", "patience_on"),
+    ("learner", "reorder"),
+    ("learner", "beam_on"),
+]
+
+
 @pytest.mark.parametrize(
-    "missing",
-    [
-        [
-            ("learner", "refine"),
-            ("learner", "restart_levels"),
-            ("learner", "screen"),
-            ("learner", "restart_from"),
-            ("learner", "patience_on"),
-            ("learner", "reorder"),
-        ],
-        [
-            ("learner", "restart_levels"),
-            ("learner", "screen"),
-            ("learner", "restart_from"),
-            ("learner", "patience_on"),
-            ("learner", "reorder"),
-        ],
-        [
-            ("learner", "screen"),
-            ("learner", "restart_from"),
-            ("learner", "patience_on"),
-            ("learner", "reorder"),
-        ],
-        [("learner", "restart_from"), ("learner", "patience_on"), ("learner", "reorder")],
-        [("learner", "patience_on"), ("learner", "reorder")],  # the evobt of restart_from
-        [("learner", "reorder")],  # the evobt of patience_on, before reorder
-    ],
+    "missing", [LATER_LEARNER_KEYS[k:] for k in range(len(LATER_LEARNER_KEYS))]
 )
 @pytest.mark.parametrize("kind", ["gp", "greedy"])
 def test_a_run_started_before_refine_restart_levels_and_screen_existed_still_resumes(
@@ -823,3 +810,67 @@ def test_bad_patience_on_names_the_key_and_what_it_needs(over, message):
     with pytest.raises(ConfigError, match=message):
         toy_config(**{**greedy(learner__patience_on="validation"), **over})
     toy_config(**validation_patience())  # restarts and validation levels: fine
+
+
+# -- beam_on = "validation": the beam is chosen on the validation levels -----------------------
+
+
+def validation_beam(**over):
+    return champion_restarts(learner__beam_on="validation", **over)
+
+
+def test_with_beam_on_validation_the_beam_is_the_best_on_validation_of_the_best_by_training():
+    from evobt.bt import size
+    from evobt.evo.backends import SerialBackend
+    from evobt.evo.evaluation import FitnessCache, evaluate_trees
+
+    over = validation_beam(learner__beam=2, evaluation__validation_candidates=4)
+    evo = Evolution(toy_config(**over), None, progress=False)
+    evo.run(2)
+    evo.backend = SerialBackend()  # the run closed its own
+    # training objectives that rank the population the other way round from validation
+    cost = evo.conf.selection.parsimony
+    trees = [to_tree(i) for i in evo.population]
+    on_validation, _, _ = evaluate_trees(
+        trees, evo.validation_seeds, evo.env_spec, SerialBackend(), FitnessCache()
+    )
+    for ind, tree, res in zip(evo.population, trees, on_validation, strict=True):
+        ind.fitness.values = (-(res.fitness - cost * size(tree)),)
+    pool = evo._beam(4)  # the 4 best behaviours by training objective
+    results, _, _ = evaluate_trees(
+        [to_tree(i) for i in pool],
+        evo.validation_seeds,
+        evo.env_spec,
+        SerialBackend(),
+        FitnessCache(),
+    )
+    score = {}
+    for ind, res in zip(pool, results, strict=True):
+        tree = to_tree(ind)
+        score[to_text(tree)] = res.fitness - cost * size(tree)
+    beam, _evals, _hits = evo._validation_beam(2)
+    got = [to_text(to_tree(i)) for i in beam]
+    assert set(got) <= set(score) and len(got) == 2
+    assert [score[t] for t in got] == sorted((score[t] for t in got), reverse=True)
+    assert min(score[t] for t in got) >= max(v for t, v in score.items() if t not in got)
+    assert got != [to_text(to_tree(i)) for i in pool[:2]]  # not the best two by training
+    assert evo.champion[1] >= max(score.values())  # the champion saw them too
+    # the beam keeps the training scores the step's screening ranks against
+    by_text = {to_text(to_tree(i)): i for i in pool}
+    assert [tuple(i.cases) for i in beam] == [tuple(by_text[t].cases) for t in got]
+
+
+def test_with_beam_on_validation_the_run_resumes_like_left_alone(tmp_path):
+    over = validation_beam()
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+
+
+def test_beam_on_validation_needs_validation_episodes():
+    with pytest.raises(ConfigError, match="learner.beam_on = 'validation' needs"):
+        toy_config(**greedy(learner__beam_on="validation"))
+    with pytest.raises(ConfigError, match=r"learner.beam_on.*'training' or 'validation'"):
+        toy_config(**greedy(learner__beam_on="test"))
