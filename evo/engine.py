@@ -790,8 +790,8 @@ class Evolution:
         return evals, hits
 
     def _validate(self, trees: list[Node]) -> tuple[list[float], int, int]:
-        """Score ``trees`` on the validation episodes, in order, and make the first of any
-        that beats the champion the champion. Returns their validation objectives (task
+        """Score ``trees`` on the validation episodes and make the best of them the champion
+        if it beats the champion (of equals, the first). Returns their validation objectives (task
         fitness minus the size cost in single mode), the evaluations (counted in the run's
         budget) and the cache hits."""
         results, evals, hits = evaluate_trees(

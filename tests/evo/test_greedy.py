@@ -743,15 +743,18 @@ def test_with_patience_on_validation_a_climb_is_stuck_when_the_champion_stops_gr
     evo.run(0)
     cost = evo.conf.selection.parsimony
     evo.logbook.clear()
-    # the training best grows every step; the champion grew once, then not for two steps
-    for g, (train, champion) in enumerate(((1.0, 5.0), (2.0, 6.0), (3.0, 6.0))):
+    # the training best grows every step; the champion's objective grew once, then not for
+    # two steps (its fitness still grew, with its size: the objective is what counts)
+    rows = ((1.0, 5.0, 4.0), (2.0, 6.0, 4.0), (3.0, 6.0, 9.0))
+    for g, (train, champion, n) in enumerate(rows):
         evo.logbook.record(
             generation=g,
             best_objective=train,
-            validation_best=champion + cost * 4,
-            champion_size=4.0,
+            validation_best=champion + cost * n,
+            champion_size=n,
             climb=0,
         )
+    assert cost > 0
     evo.champion = ("a1", 6.0, 6.0 + cost * 4)
     for ind in evo.population:
         ind.fitness.values = (4.0,)
@@ -874,3 +877,25 @@ def test_beam_on_validation_needs_validation_episodes():
         toy_config(**greedy(learner__beam_on="validation"))
     with pytest.raises(ConfigError, match=r"learner.beam_on.*'training' or 'validation'"):
         toy_config(**greedy(learner__beam_on="test"))
+
+
+@pytest.mark.parametrize(
+    "over",
+    [
+        {},
+        {"learner__patience_on": "validation"},
+        {"learner__beam_on": "validation", "evaluation__validation_candidates": 4},
+        {"learner__patience_on": "validation", "learner__beam_on": "validation"},
+        {"learner__reorder": True, "learner__patience": 2},
+    ],
+    ids=["default", "patience_on", "beam_on", "both", "reorder"],
+)
+def test_every_evaluation_and_episode_of_a_greedy_run_is_logged_once(over):
+    evo = Evolution(toy_config(**champion_restarts(**over)), None, progress=False)
+    evo.run(6)
+    rows = list(evo.logbook)
+    assert len({r["climb"] for r in rows}) >= 2  # restart steps are in it
+    assert sum(r["evaluations"] for r in rows) == evo.total_evaluations
+    train = evo.total_evaluations - evo.validation_evaluations
+    validation = evo.validation_evaluations * len(evo.validation_seeds)
+    assert sum(r["episodes"] for r in rows) == train * len(evo.train_seeds(0)) + validation
