@@ -192,6 +192,14 @@ REFERENCES: dict[str, Reference] = {
         ("learner.restart_from=init", "evaluation.validation_episodes=200", "name=platformer_v200"),
         "about 35 min on 2 cores",
     ),
+    "platformer_patience_on_ablation": _platformer_default(
+        "the platformer default's ablation: a climb is stuck when the validation champion "
+        "stops growing (learner.patience_on = 'validation'), 5 seeds",
+        "platformer_patience_on_ablation",
+        5,
+        ("learner.patience_on=validation", "name=platformer_vpatience"),
+        "about 45 min on 2 cores",
+    ),
     "platformer_failures_study": _platformer_default(
         "the greedy learner from the actions, screened where its trees fail, new climbs from "
         "the actions, the champion chosen on 30 validation levels: 10 seeds",
