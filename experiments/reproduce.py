@@ -200,6 +200,13 @@ REFERENCES: dict[str, Reference] = {
         ("learner.patience_on=validation", "name=platformer_vpatience"),
         "about 45 min on 2 cores",
     ),
+    "platformer_reorder_ablation": _platformer_default(
+        "the platformer default's ablation: rules also moved (learner.reorder = true), 5 seeds",
+        "platformer_reorder_ablation",
+        5,
+        ("learner.reorder=true", "name=platformer_reorder"),
+        "about 45 min on 2 cores",
+    ),
     "platformer_failures_study": _platformer_default(
         "the greedy learner from the actions, screened where its trees fail, new climbs from "
         "the actions, the champion chosen on 30 validation levels: 10 seeds",
