@@ -207,6 +207,15 @@ REFERENCES: dict[str, Reference] = {
         ("learner.reorder=true", "name=platformer_reorder"),
         "about 45 min on 2 cores",
     ),
+    "platformer_beam_on_ablation": _platformer_default(
+        "the platformer default's ablation: the beam chosen on the validation levels of the "
+        "6 best by training (learner.beam_on = 'validation'), 5 seeds",
+        "platformer_beam_on_ablation",
+        5,
+        ("learner.beam_on=validation", "evaluation.validation_candidates=6")
+        + ("name=platformer_vbeam",),
+        "about 45 min on 2 cores",
+    ),
     "platformer_failures_study": _platformer_default(
         "the greedy learner from the actions, screened where its trees fail, new climbs from "
         "the actions, the champion chosen on 30 validation levels: 10 seeds",

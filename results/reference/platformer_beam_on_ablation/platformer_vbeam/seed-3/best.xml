@@ -1,0 +1,47 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <obstacle_in_cell_2/>
+        <jump/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <obstacle_in_cell_7/>
+        <enemy_ahead/>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <path_clear/>
+        <move_right/>
+      </ReactiveSequence>
+      <ReactiveFallback>
+        <ReactiveSequence>
+          <Inverter>
+            <jump_lands_safe/>
+          </Inverter>
+          <obstacle_in_cell_8/>
+          <move_right/>
+        </ReactiveSequence>
+        <ReactiveSequence>
+          <pit_ahead/>
+          <shoot/>
+        </ReactiveSequence>
+        <jump_right/>
+      </ReactiveFallback>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Condition ID="enemy_ahead"/>
+    <Action ID="jump"/>
+    <Condition ID="jump_lands_safe"/>
+    <Action ID="jump_right"/>
+    <Action ID="move_right"/>
+    <Condition ID="obstacle_in_cell_2"/>
+    <Condition ID="obstacle_in_cell_7"/>
+    <Condition ID="obstacle_in_cell_8"/>
+    <Condition ID="path_clear"/>
+    <Condition ID="pit_ahead"/>
+    <Action ID="shoot"/>
+  </TreeNodesModel>
+</root>
