@@ -10,7 +10,6 @@ key ``evaluation.backend`` and the ``--backend`` choices are derived from that t
 
 from __future__ import annotations
 
-import math
 import multiprocessing
 import os
 import signal
@@ -190,9 +189,9 @@ def dask_chunk_size(n_tasks: int, workers: int, task_seconds: float = 0.0) -> in
 
 
 #: dask settings of the LocalCluster the dask backend starts (see :class:`DaskBackend`)
+#: (the scheduler's worker-saturation stays at dask's 1.1: with "inf", every chunk sent ahead,
+#: a generation ran at 0.5-0.6 of the serial speed per worker against 0.8-1.0, README)
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
-    # send every chunk to the workers at once, not one per worker thread at a time
-    "distributed.scheduler.worker-saturation": math.inf,
     # the workers' statistical profiler samples the running task every 10 ms (CPU and GIL)
     "distributed.worker.profile.enabled": False,
 }
@@ -205,11 +204,11 @@ class DaskBackend(Backend):
     Short evaluations (a platformer episode takes about 2 ms) are dominated by the cost of a
     task, so: tasks go in chunks sized from the mean task time of the previous map
     (:func:`dask_chunk_size`, as the process backend does); the environment specs are
-    scattered to every worker once and chunks carry only (spec index, tree text, seeds); and
-    the LocalCluster's scheduler sends every chunk to the workers at once
-    (``worker-saturation: inf``) instead of one at a time per worker, so that no worker waits
-    a round trip for its next chunk. For a scheduler you start yourself, set
-    ``DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION=inf`` in its environment for the same."""
+    scattered to every worker once and chunks carry only (spec index, tree text, seeds); the
+    LocalCluster's workers run without dask's sampling profiler. The scheduler hands out
+    chunks as workers free up (its default ``worker-saturation``), which balances chunks of
+    uneven length; for a scheduler you start yourself, set
+    ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False`` in the workers' environment."""
 
     name = "dask"
 

@@ -3,7 +3,6 @@ backend, for the fetch quickstart population and a platformer population.
 
 Start a scheduler and workers (each worker one process, one thread), then run this::
 
-    export DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION=inf    # feed workers ahead
     export DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False      # no sampling profiler
     dask scheduler --host 127.0.0.1 --port 8786 --no-dashboard &
     dask worker tcp://127.0.0.1:8786 --nworkers 1 --nthreads 1 --no-dashboard &

@@ -23,8 +23,9 @@ def test_dask_chunks_amortise_the_task_cost_and_keep_two_per_worker():
     assert dask_chunk_size(64, 2, 1.0) == 1  # long tasks: one each
 
 
-def test_local_cluster_feeds_workers_ahead_and_skips_the_profiler():
-    assert LOCAL_CLUSTER_CONFIG["distributed.scheduler.worker-saturation"] == float("inf")
+def test_local_cluster_hands_out_chunks_as_workers_free_up_and_skips_the_profiler():
+    # every chunk sent ahead (worker-saturation inf) left one worker with most of them
+    assert "distributed.scheduler.worker-saturation" not in LOCAL_CLUSTER_CONFIG
     assert LOCAL_CLUSTER_CONFIG["distributed.worker.profile.enabled"] is False
 
 
