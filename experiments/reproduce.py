@@ -216,6 +216,13 @@ REFERENCES: dict[str, Reference] = {
         + ("name=platformer_vbeam",),
         "about 45 min on 2 cores",
     ),
+    "platformer_train40_ablation": _platformer_default(
+        "the platformer default's ablation: 40 training levels instead of 20, 5 seeds",
+        "platformer_train40_ablation",
+        5,
+        ("evaluation.train_episodes=40", "name=platformer_train40"),
+        "about 35 min on 2 cores",
+    ),
     "platformer_failures_study": _platformer_default(
         "the greedy learner from the actions, screened where its trees fail, new climbs from "
         "the actions, the champion chosen on 30 validation levels: 10 seeds",

@@ -1,0 +1,42 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <Inverter>
+          <on_ground/>
+        </Inverter>
+        <move_right/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <obstacle_in_cell_8/>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Inverter>
+          <path_clear/>
+        </Inverter>
+        <jump_right/>
+      </ReactiveSequence>
+      <ReactiveFallback>
+        <ReactiveSequence>
+          <Inverter>
+            <obstacle_in_cell_7/>
+          </Inverter>
+          <move_right/>
+        </ReactiveSequence>
+        <run_right/>
+      </ReactiveFallback>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="jump_right"/>
+    <Action ID="move_right"/>
+    <Condition ID="obstacle_in_cell_7"/>
+    <Condition ID="obstacle_in_cell_8"/>
+    <Condition ID="on_ground"/>
+    <Condition ID="path_clear"/>
+    <Action ID="run_right"/>
+    <Action ID="shoot"/>
+  </TreeNodesModel>
+</root>
