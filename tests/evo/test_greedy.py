@@ -516,6 +516,17 @@ def test_failure_screening_across_new_climbs_resumes_like_left_alone(tmp_path):
     assert log_without_time(part) == log_without_time(whole)
 
 
+def assert_resumes_like_left_alone(tmp_path, over, climbs=2):
+    """A run of ``over`` stopped after 2 of 6 steps and resumed equals it left alone (its
+    log and best tree), across at least ``climbs`` climbs."""
+    whole = run_toy(tmp_path, "whole", generations=6, **over)
+    assert len({r["climb"] for r in log_without_time(whole)}) >= climbs
+    part = run_toy(tmp_path, "part", generations=2, **over)
+    Evolution.resume(part, progress=False).run(6)
+    assert log_without_time(part) == log_without_time(whole)
+    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+
+
 def champion_restarts(**over):
     """restart_levels with restart_from = "champion", climbs from the plan and its mutants."""
     over = {"evaluation__validation_episodes": 2, **over}
@@ -571,13 +582,7 @@ def test_restart_from_champion_climbs_on_from_the_champion_and_the_stuck_beam():
 
 
 def test_restart_from_champion_resumes_like_left_alone(tmp_path):
-    over = champion_restarts()
-    whole = run_toy(tmp_path, "whole", generations=6, **over)
-    assert len({r["climb"] for r in log_without_time(whole)}) >= 2
-    part = run_toy(tmp_path, "part", generations=2, **over)
-    Evolution.resume(part, progress=False).run(6)
-    assert log_without_time(part) == log_without_time(whole)
-    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+    assert_resumes_like_left_alone(tmp_path, champion_restarts())
 
 
 def test_restart_from_champion_starts_from_the_validation_champion_not_the_training_best():
@@ -792,13 +797,7 @@ def test_with_patience_on_validation_each_step_scores_its_validation_candidates_
 
 
 def test_with_patience_on_validation_the_run_resumes_like_left_alone(tmp_path):
-    over = validation_patience()
-    whole = run_toy(tmp_path, "whole", generations=6, **over)
-    assert len({r["climb"] for r in log_without_time(whole)}) >= 2
-    part = run_toy(tmp_path, "part", generations=2, **over)
-    Evolution.resume(part, progress=False).run(6)
-    assert log_without_time(part) == log_without_time(whole)
-    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+    assert_resumes_like_left_alone(tmp_path, validation_patience())
 
 
 @pytest.mark.parametrize(
@@ -864,12 +863,7 @@ def test_with_beam_on_validation_the_beam_is_the_best_on_validation_of_the_best_
 
 
 def test_with_beam_on_validation_the_run_resumes_like_left_alone(tmp_path):
-    over = validation_beam()
-    whole = run_toy(tmp_path, "whole", generations=6, **over)
-    part = run_toy(tmp_path, "part", generations=2, **over)
-    Evolution.resume(part, progress=False).run(6)
-    assert log_without_time(part) == log_without_time(whole)
-    assert (part / "best.bt").read_text() == (whole / "best.bt").read_text()
+    assert_resumes_like_left_alone(tmp_path, validation_beam(), climbs=1)
 
 
 def test_beam_on_validation_needs_validation_episodes():
