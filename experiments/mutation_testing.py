@@ -102,6 +102,7 @@ GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "simplify": (["bt/simplify.py"], ["tests/bt"], []),
     "planning": (["bt/planning.py"], ["tests/bt"], []),
     "xml": (["bt/btcpp_xml.py", "bt/btcpp_import.py", "bt/btcpp_names.py"], XML_TESTS, []),
+    "xml-names": (["bt/btcpp_names.py"], XML_TESTS, []),  # the xml group's third module alone
     "plan-search": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], NO_BULK),
     "evaluation": (["evo/evaluation.py", "evo/seeding.py"], ["tests/evo"], NO_DASK),
     "operators": (["evo/operators.py"], OPERATOR_TESTS, NO_DASK),
