@@ -125,6 +125,9 @@ def test_leaves_are_their_own_elements_even_under_reactive_controls():
         ("root", "_x72_oot"),
         ("Action", "_x41_ction"),
         ("a_x2E_b", "a_x5F_x2E_b"),
+        ("b-2", "b-2"),  # a hyphen after the first character is a name character
+        ("xmlfoo", "_x78_mlfoo"),  # XML reserves names starting with "xml", in any case
+        ("XmlFoo", "_x58_mlFoo"),
     ],
 )
 def test_names_are_escaped_reversibly(name, written):
