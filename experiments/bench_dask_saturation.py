@@ -7,6 +7,11 @@ quickstart population and its platformer population); the arms alternate ``--rou
 Efficiency = serial time / (2 x map time), best and median over an arm's maps::
 
     python experiments/bench_dask_saturation.py [--rounds 3] [--maps 6] [--json]
+
+With ``--fresh``, each arm is measured as ``evobt bench`` measures a backend instead
+(:func:`~evobt.evo.bench.generation.bench_generation`: a new cluster per round, one timed map,
+the best of 3 rounds), on the platformer generation, as a share of the independent-processes
+ceiling measured in the same call.
 """
 
 from __future__ import annotations
@@ -48,13 +53,34 @@ def arm(tasks: list, extra: dict, maps: int, workers: int) -> list[float]:
         backends.LOCAL_CLUSTER_CONFIG = plain
 
 
+def fresh(rounds: int, workers: int) -> None:
+    """``--fresh``: each arm's efficiency of the ceiling in ``bench_generation``, alternating."""
+    from evobt.evo.bench.generation import bench_generation
+
+    tasks = generation_tasks(platformer_config())
+    plain = backends.LOCAL_CLUSTER_CONFIG
+    for _ in range(rounds):
+        for name, extra in ARMS.items():
+            backends.LOCAL_CLUSTER_CONFIG = {**plain, **extra}
+            try:
+                r = bench_generation(tasks, workers=workers, backends=("serial", "process", "dask"))
+            finally:
+                backends.LOCAL_CLUSTER_CONFIG = plain
+            share = r[f"dask-{workers}"]["efficiency"] / r["independent"]["ceiling"]
+            print(f"platformer {name}: dask {share:.2f} of the ceiling", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--maps", type=int, default=6)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--fresh", action="store_true", help="measure as evobt bench does")
     args = ap.parse_args()
+    if args.fresh:
+        fresh(args.rounds, args.workers)
+        return
     generations = {
         "fetch": generation_tasks(resolve(QUICKSTART)),
         "platformer": generation_tasks(platformer_config()),
