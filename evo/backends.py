@@ -190,7 +190,8 @@ def dask_chunk_size(n_tasks: int, workers: int, task_seconds: float = 0.0) -> in
 
 #: dask settings of the LocalCluster the dask backend starts (see :class:`DaskBackend`)
 #: (the scheduler's worker-saturation stays at dask's 1.1: with "inf", every chunk sent ahead,
-#: a generation ran at 0.5-0.6 of the serial speed per worker against 0.8-1.0, README)
+#: a fetch generation ran at a median 0.51 of the serial speed per worker against 0.77,
+#: experiments/bench_dask_saturation.py, README)
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
     # the workers' statistical profiler samples the running task every 10 ms (CPU and GIL)
     "distributed.worker.profile.enabled": False,
