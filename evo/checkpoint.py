@@ -95,6 +95,8 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "patience_on"), "training"),
     (("learner", "reorder"), False),
     (("learner", "beam_on"), "training"),
+    (("learner", "scouts"), 0),
+    (("learner", "scout_steps"), 3),
 )
 
 

@@ -173,6 +173,22 @@ SCHEMA: dict[str, Any] = {
             "training objective, or the validation champion, has not grown for patience steps)",
             choices=("training", "validation"),
         ),
+        "scouts": Key(
+            int,
+            0,
+            "an integer from 0 to 1000 (greedy, with restarts: the first scouts climbs each "
+            "start from a new first population as population.init says and end after at most "
+            "scout_steps steps; the climbs after them start as restart_from says; 0: off)",
+            minimum=0,
+            maximum=1000,
+        ),
+        "scout_steps": Key(
+            int,
+            3,
+            "an integer from 1 to 1000 (greedy, with scouts: steps of a scouting climb)",
+            minimum=1,
+            maximum=1000,
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -465,6 +481,12 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.patience_on = 'validation' needs learner.restarts = true and "
             "evaluation.validation_episodes > 0 (a climb is stuck when the champion on the "
             "validation levels has not grown)"
+        )
+    if greedy and learner["scouts"] and not (learner["restarts"] and learner["restart_levels"]):
+        raise ConfigError(
+            f"{source}: learner.scouts = {learner['scouts']} needs learner.restarts = true and "
+            "learner.restart_levels = true (each scouting climb trains on levels of its own), "
+            "or learner.scouts = 0"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

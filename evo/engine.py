@@ -381,8 +381,9 @@ class Evolution:
         ``beam`` best trees (of distinct per-episode scores, so that the beam does not hold one
         behaviour written several ways), optionally screened on the first ``screen_episodes``
         training episodes; the next population is the beam and the neighbours scored on all.
-        With ``restarts``, a stuck step (:meth:`_stuck`) is followed, in the same generation,
-        by a new climb from a new first population."""
+        With ``restarts``, a stuck step (:meth:`_stuck`), or a scouting climb's last
+        (:meth:`_scouted`), is followed, in the same generation, by a new climb from a new
+        first population."""
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
@@ -412,7 +413,7 @@ class Evolution:
             e4, h4 = self._update_champion(nxt)
             evals, hits = evals + e4, hits + h4
             episodes += e4 * len(self.validation_seeds)
-        restart = lc.restarts and self._stuck(nxt, scored)
+        restart = lc.restarts and (self._stuck(nxt, scored) or self._scouted())
         if restart:
             # start a new climb from a new first population; the hall of fame and the
             # champion see this step's trees first (its scores are spent, and counted)
@@ -421,7 +422,7 @@ class Evolution:
                 e4, h4 = self._update_champion(nxt)
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
-            if lc.restart_from == "champion":
+            if lc.restart_from == "champion" and climb + 1 >= lc.scouts:
                 nxt = self._champion_start(nxt)
             else:
                 nxt = self._breed_first(restart=True)
@@ -575,6 +576,16 @@ class Evolution:
     def _climb(self) -> int:
         """The greedy climb the last logged step belongs to (0 before any restart)."""
         return int(self.logbook[-1].get("climb", 0)) if len(self.logbook) else 0
+
+    def _scouted(self) -> bool:
+        """Whether a scouting climb (one of the first ``learner.scouts``) has taken its
+        ``scout_steps`` steps, this one included: the rows logged in the climb are its start
+        and its steps before this one."""
+        climb = self._climb()
+        if climb >= self.conf.learner.scouts:
+            return False
+        rows = sum(1 for r in self.logbook if r.get("climb", 0) == climb)
+        return rows >= self.conf.learner.scout_steps
 
     def _stuck(self, population: list[Any], evals: int) -> bool:
         """Whether a greedy climb is stuck: nothing new was scored, or its best objective has

@@ -375,6 +375,8 @@ LATER_LEARNER_KEYS = [
     ("learner", "patience_on"),
     ("learner", "reorder"),
     ("learner", "beam_on"),
+    ("learner", "scouts"),
+    ("learner", "scout_steps"),
 ]
 
 
