@@ -883,8 +883,9 @@ def test_beam_on_validation_needs_validation_episodes():
         {"learner__beam_on": "validation", "evaluation__validation_candidates": 4},
         {"learner__patience_on": "validation", "learner__beam_on": "validation"},
         {"learner__reorder": True, "learner__patience": 2},
+        {"learner__scouts": 2, "learner__scout_steps": 2, "learner__patience": 3},
     ],
-    ids=["default", "patience_on", "beam_on", "both", "reorder"],
+    ids=["default", "patience_on", "beam_on", "both", "reorder", "scouts"],
 )
 def test_every_evaluation_and_episode_of_a_greedy_run_is_logged_once(over):
     evo = Evolution(toy_config(**champion_restarts(**over)), None, progress=False)
@@ -895,3 +896,59 @@ def test_every_evaluation_and_episode_of_a_greedy_run_is_logged_once(over):
     train = evo.total_evaluations - evo.validation_evaluations
     validation = evo.validation_evaluations * len(evo.validation_seeds)
     assert sum(r["episodes"] for r in rows) == train * len(evo.train_seeds(0)) + validation
+
+
+# -- scouts: the first climbs start from the first population and end after scout_steps -----
+
+
+def scouting(**over):
+    """champion_restarts (climbs from the plan and its mutants, which improve for 4 steps on
+    these levels) with 2 scouting climbs of 2 steps; patience 3."""
+    return champion_restarts(
+        **{"learner__scouts": 2, "learner__scout_steps": 2, "learner__patience": 3, **over}
+    )
+
+
+def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champion():
+    evo = Evolution(toy_config(**scouting()), None, progress=False)
+    starts = []
+    first, champion = evo._breed_first, evo._champion_start
+
+    def spy_first(restart=False):
+        starts.append(("init", evo._climb()))
+        return first(restart=restart)
+
+    def spy_champion(stuck):
+        starts.append(("champion", evo._climb()))
+        return champion(stuck)
+
+    evo._breed_first, evo._champion_start = spy_first, spy_champion
+    evo.run(6)
+    # two scouts of 2 steps each (the last step's row is the next climb's first)
+    assert [r["climb"] for r in evo.logbook][:5] == [0, 0, 1, 1, 2]
+    # the second scout starts from a new first population, the third climb from the champion
+    assert starts[:3] == [("init", 0), ("init", 0), ("champion", 1)]
+
+
+def test_without_scouts_the_first_climb_goes_on_while_it_improves():
+    evo = Evolution(toy_config(**scouting(learner__scouts=0)), None, progress=False)
+    evo.run(6)
+    assert [r["climb"] for r in evo.logbook][:4] == [0, 0, 0, 0]
+
+
+def test_a_run_with_scouts_resumes_like_left_alone(tmp_path):
+    assert_resumes_like_left_alone(tmp_path, scouting(), climbs=3)
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        (greedy(learner__scouts=2), "learner.scouts = 2 needs learner.restarts = true and "),
+        (scouting(learner__scouts=-1), r"learner.scouts.*integer from 0 to 1000"),
+        (scouting(learner__scout_steps=0), r"learner.scout_steps.*integer from 1 to 1000"),
+    ],
+    ids=["without_restarts", "negative", "no_steps"],
+)
+def test_bad_scouts_name_the_key_and_what_they_need(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**over)
