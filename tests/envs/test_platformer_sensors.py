@@ -277,3 +277,35 @@ def test_the_observation_is_the_cell_bits_then_ground_shot_and_speeds():
     v = flat.world.player.velocity
     assert obs[-4] == 0.0  # in the air
     assert obs[-1] == pytest.approx(v.y / p.jump_speed, abs=1e-6) and obs[-1] > 0.0
+
+
+# --- the per-period caches and the player's cell at the map's edges (mutation testing) -------
+
+
+def fresh_senses(level_text: str):
+    """A reset env's world and grid, seen by new Senses attached to them (nothing queried)."""
+    from evobt.envs.platformer.sensors import Senses
+
+    env = PlatformerEnv(level=level_text)
+    env.reset(seed=0)
+    senses = Senses(env.field)
+    senses.attach(env.world, env._senses.grid)
+    return env, senses
+
+
+def test_the_players_cell_clamps_at_every_edge_as_the_grid_index_does():
+    env, senses = fresh_senses(LAYOUT)
+    grid, w = senses.grid, env.world
+    for col in range(-grid.pad - 3, grid.width + grid.pad + 3):
+        for row in range(-grid.pad - 3, grid.height + grid.pad + 3):
+            w.px, w.py = col + 0.5, row + 0.5
+            senses.update()
+            assert (senses.col, senses.row) == (col, row)
+            assert senses.base == grid.index(col, row), (col, row)
+
+
+def test_the_first_period_after_attach_sees_the_enemies_and_predicts_the_jump():
+    _, senses = fresh_senses(LAYOUT)
+    assert senses.base + senses.flat_offsets[13] in senses.enemies()  # the enemy at cell 13
+    _, senses = fresh_senses("............\n..M........F\n############\n")
+    assert senses.jump_lands_safe() is True  # flat ground: nothing cached yet to answer with
