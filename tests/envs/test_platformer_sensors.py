@@ -309,3 +309,37 @@ def test_the_first_period_after_attach_sees_the_enemies_and_predicts_the_jump():
     assert senses.base + senses.flat_offsets[13] in senses.enemies()  # the enemy at cell 13
     _, senses = fresh_senses("............\n..M........F\n############\n")
     assert senses.jump_lands_safe() is True  # flat ground: nothing cached yet to answer with
+
+
+def test_pit_ahead_looks_at_the_next_two_padded_columns_up_to_the_grids_right_end():
+    env, senses = fresh_senses(LAYOUT)
+    g, w = senses.grid, env.world
+    low, n = g.min_solid_row, len(g.min_solid_row)
+    for col in range(-g.pad, g.width + g.pad):
+        i = col + g.pad
+        w.px, w.py = col + 0.5, 2.5
+        senses.update()
+        expected = any(j < n and low[j] >= 2 for j in (i + 1, i + 2))
+        assert senses.pit_ahead() is expected, col  # and never an index past the grid
+
+
+@pytest.mark.parametrize(
+    ("dx", "dy", "ahead", "near"),
+    [
+        (0.0, 0.0, False, False),  # level with the player: not ahead
+        (0.5, 0.0, True, True),
+        (2.5, 1.0, True, True),  # the bounds of enemy_near are inclusive
+        (2.5, 1.25, True, False),
+        (4.0, 1.5, True, False),  # and those of enemy_ahead
+        (4.0, 1.75, False, False),
+        (4.25, 0.0, False, False),
+        (-0.5, 0.0, False, False),  # behind
+    ],
+)
+def test_enemy_ahead_and_enemy_near_bounds(dx, dy, ahead, near):
+    env, senses = fresh_senses(LAYOUT)
+    w = env.world
+    (enemy,) = w.enemies
+    w.px, w.py = 2.5, 2.5  # sums and differences of these are exact in binary
+    enemy.x, enemy.y = w.px + dx, w.py + dy
+    assert (senses.enemy_ahead(), senses.enemy_near()) == (ahead, near)
