@@ -243,16 +243,25 @@ def test_the_padded_grid_is_wall_left_of_the_map_empty_elsewhere_outside_it(pad)
             solid = col < 0 or (0 <= row < level.height and level.is_solid(col, row))
             flat = (row + pad) * grid.stride + col + pad
             assert grid.cells[flat] == (1 if solid else 0), (col, row)
+
     # lookups far outside clamp to the padded ring's inner edge, never out of the buffer
-    assert grid.index(-100, 2) == grid.index(1 - pad, 2)
-    assert grid.index(level.width + 100, 2) == grid.index(level.width + pad - 2, 2)
-    assert grid.index(3, -100) == grid.index(3, 1 - pad)
-    assert grid.index(3, level.height + 100) == grid.index(3, level.height + pad - 2)
-    assert grid.index(3, 2) == (2 + pad) * grid.stride + 3 + pad
+    def at(col, row):
+        return (row + pad) * grid.stride + col + pad
+
+    assert grid.index(-100, 2) == grid.index(1 - pad, 2) == at(1 - pad, 2)
+    assert grid.index(level.width + 100, 2) == at(level.width + pad - 2, 2)
+    assert grid.index(level.width + pad - 2, 2) == at(level.width + pad - 2, 2)
+    assert grid.index(3, -100) == grid.index(3, 1 - pad) == at(3, 1 - pad)
+    assert grid.index(3, level.height + 100) == at(3, level.height + pad - 2)
+    assert grid.index(3, level.height + pad - 2) == at(3, level.height + pad - 2)
+    assert grid.index(3, 2) == at(3, 2)
     # the lowest solid row of each column, a large number over a column without any
     assert grid.min_solid_row[pad + 0] == 0 and grid.min_solid_row[0] == 0  # left: wall
+    assert len(grid.min_solid_row) == grid.stride  # one per padded column
     pit = Level.from_ascii("......\nM....F\n##.###\n")
     assert TileGrid(pit, pad).min_solid_row[pad + 2] > 10**5
+    first = Level.from_ascii("......\n.M...F\n.#####\n")  # no ground in column 0
+    assert TileGrid(first, pad).min_solid_row[pad + 0] > 10**5
 
 
 def test_the_observation_is_the_cell_bits_then_ground_shot_and_speeds():
@@ -343,3 +352,25 @@ def test_enemy_ahead_and_enemy_near_bounds(dx, dy, ahead, near):
     w.px, w.py = 2.5, 2.5  # sums and differences of these are exact in binary
     enemy.x, enemy.y = w.px + dx, w.py + dy
     assert (senses.enemy_ahead(), senses.enemy_near()) == (ahead, near)
+
+
+@pytest.mark.parametrize("field", [3, 5, 7])
+def test_every_odd_field_from_3_has_its_cells(field):
+    offsets = cell_offsets(field)
+    assert len(offsets) == field**2 and offsets[field**2 // 2] == (0, 0)
+
+
+@pytest.mark.parametrize("field", [1, 2, 4])
+def test_a_field_that_is_even_or_below_3_is_refused(field):
+    with pytest.raises(ValueError, match="must be an odd size >= 3"):
+        cell_offsets(field)
+
+
+def test_jump_lands_safe_asked_twice_in_a_period_answers_the_same():
+    _, senses = fresh_senses("............\n..M........F\n############\n")
+    assert senses.jump_lands_safe() is True
+    assert senses.jump_lands_safe() is True  # the period's cached answer
+    pit = "................\n..M............F\n####......######\n"
+    _, senses = fresh_senses(pit)
+    assert senses.jump_lands_safe() is False
+    assert senses.jump_lands_safe() is False
