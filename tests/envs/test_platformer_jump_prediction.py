@@ -306,3 +306,45 @@ def test_the_memo_starts_over_when_full_and_its_answers_stay_right(monkeypatch):
         assert ask(senses, state) == want
         assert len(senses.jump_memo) <= 3
     senses.world = real
+
+
+def edge_state(rng: random.Random, env: PlatformerEnv) -> SimpleNamespace:
+    """:func:`random_state` with the player near the map's edges: by its left wall, at its
+    right end or past it, or above its top (a custom level may put ground in its top rows),
+    where the tile tests clamp into the padded grid."""
+    state = random_state(rng, env)
+    g = env._senses.grid
+    where = rng.choice(("left", "right", "top", "both"))
+    if where == "left":
+        state.px = rng.uniform(0.3, 6.0)
+    if where in ("right", "both"):
+        state.px = g.width + rng.uniform(-3.0, g.pad + 1.0)
+    if where in ("top", "both"):
+        state.py = g.height + rng.uniform(-2.0, g.pad + 2.0)
+    return state
+
+
+#: pits and a wall by the left wall, ground up to the top row at the right end
+EDGE_LEVEL = """
+.................#####
+.................#####
+....................##
+.......B............##
+.M.........E........F#
+##..#.#..######..#####
+##..###..######..#####
+"""
+
+
+@pytest.mark.parametrize("level", [None, EDGE_LEVEL], ids=["generated", "crafted"])
+def test_jump_lands_safe_answers_as_the_plain_prediction_at_the_maps_edges(level):
+    env = PlatformerEnv(difficulty=2, predictive=True, level=level)
+    rng = random.Random(11)
+    senses = env._senses
+    for seed in range(3):
+        env.reset(seed=seed)
+        real = senses.world
+        for _ in range(1500):
+            senses.world = edge_state(rng, env)
+            assert senses._predict_jump() == reference_prediction(senses), vars(senses.world)
+        senses.world = real
