@@ -184,6 +184,15 @@ REFERENCES: dict[str, Reference] = {
         + ("name=platformer_champion_v200",),
         "about 50 min on 2 cores",
     ),
+    "platformer_scouts_study": _platformer_default(
+        "the platformer default with 3 scouting climbs of 3 steps from the actions "
+        "(learner.scouts = 3, scout_steps = 3), then climbs from the champion, 11 steps: "
+        "10 seeds",
+        "platformer_scouts_study",
+        10,
+        ("generations=11", "learner.scouts=3", "learner.scout_steps=3", "name=platformer_scouts"),
+        "about 35 min on 2 cores",
+    ),
     "platformer_v200_ablation": _platformer_default(
         "the platformer default's ablation: new climbs from the actions, the champion chosen "
         "on 200 validation levels, 5 seeds",
