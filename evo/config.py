@@ -176,7 +176,8 @@ SCHEMA: dict[str, Any] = {
         "scouts": Key(
             int,
             0,
-            "an integer from 0 to 1000 (greedy, with restarts: the first scouts climbs each "
+            "an integer from 0 to 1000 (greedy, with restarts and restart_levels: the first "
+            "scouts climbs each "
             "start from a new first population as population.init says and end after at most "
             "scout_steps steps; the climbs after them start as restart_from says; 0: off)",
             minimum=0,

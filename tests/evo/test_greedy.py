@@ -930,6 +930,19 @@ def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champi
     assert starts[:3] == [("init", 0), ("init", 0), ("champion", 1)]
 
 
+def test_a_stuck_scout_ends_early_and_still_counts_as_a_scout():
+    evo = Evolution(toy_config(**scouting(learner__patience=1, learner__scout_steps=4)), None)
+    starts = []
+    first, champion = evo._breed_first, evo._champion_start
+    evo._breed_first = lambda restart=False: starts.append("init") or first(restart=restart)
+    evo._champion_start = lambda stuck: starts.append("champion") or champion(stuck)
+    evo.run(8)
+    climbs = [r["climb"] for r in evo.logbook]
+    scout_rows = [climbs.count(c) for c in (0, 1)]
+    assert max(scout_rows) < 4  # both scouts stuck before their 4 steps
+    assert starts[:3] == ["init", "init", "champion"]  # still only 2 scouts
+
+
 def test_without_scouts_the_first_climb_goes_on_while_it_improves():
     evo = Evolution(toy_config(**scouting(learner__scouts=0)), None, progress=False)
     evo.run(6)
@@ -944,10 +957,14 @@ def test_a_run_with_scouts_resumes_like_left_alone(tmp_path):
     ("over", "message"),
     [
         (greedy(learner__scouts=2), "learner.scouts = 2 needs learner.restarts = true and "),
+        (
+            greedy(learner__scouts=2, learner__restarts=True, evaluation__seed_policy="by_seed"),
+            "learner.scouts = 2 needs learner.restarts = true and learner.restart_levels",
+        ),
         (scouting(learner__scouts=-1), r"learner.scouts.*integer from 0 to 1000"),
         (scouting(learner__scout_steps=0), r"learner.scout_steps.*integer from 1 to 1000"),
     ],
-    ids=["without_restarts", "negative", "no_steps"],
+    ids=["without_restarts", "without_restart_levels", "negative", "no_steps"],
 )
 def test_bad_scouts_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
