@@ -75,10 +75,22 @@ def _study(name: str, threshold: str) -> Reference:
 _BEFORE_CHAMPION = ("learner.restart_from=init", "evaluation.validation_episodes=30")
 
 
+#: the settings of experiments/platformer.toml before its scouting climbs
+_BEFORE_SCOUTS = ("generations=12", "learner.scouts=0")
+
+
 def _platformer_default(
-    about: str, path: str, seeds: int, sets: tuple[str, ...], cost: str
+    about: str,
+    path: str,
+    seeds: int,
+    sets: tuple[str, ...],
+    cost: str,
+    *,
+    before_scouts: bool = True,
 ) -> Reference:
-    """A study of experiments/platformer.toml with ``--set`` overrides."""
+    """A study of experiments/platformer.toml with ``--set`` overrides; one made before the
+    config had scouting climbs (``before_scouts``) turns them off first."""
+    sets = (*_BEFORE_SCOUTS, *sets) if before_scouts else sets
     overrides = tuple(x for s in sets for x in ("--set", s))
     return Reference(
         about=about,
@@ -185,13 +197,23 @@ REFERENCES: dict[str, Reference] = {
         "about 50 min on 2 cores",
     ),
     "platformer_scouts_study": _platformer_default(
-        "the platformer default with 3 scouting climbs of 3 steps from the actions "
-        "(learner.scouts = 3, scout_steps = 3), then climbs from the champion, 11 steps: "
-        "10 seeds",
+        "the platformer default: the greedy learner's first 9 steps as 3 scouting climbs of 3 "
+        "steps from the actions, each on levels of its own, then climbs from the champion, "
+        "11 steps: experiments/platformer.toml, 10 seeds",
         "platformer_scouts_study",
         10,
         ("generations=11", "learner.scouts=3", "learner.scout_steps=3", "name=platformer_scouts"),
         "about 35 min on 2 cores",
+        before_scouts=False,
+    ),
+    "platformer_scouts4_study": _platformer_default(
+        "the platformer default with 4 scouting climbs of 3 steps (learner.scouts = 4), 12 "
+        "steps: 10 seeds",
+        "platformer_scouts4_study",
+        10,
+        ("generations=12", "learner.scouts=4", "learner.scout_steps=3", "name=platformer_scouts4"),
+        "about 40 min on 2 cores",
+        before_scouts=False,
     ),
     "platformer_v200_ablation": _platformer_default(
         "the platformer default's ablation: new climbs from the actions, the champion chosen "
