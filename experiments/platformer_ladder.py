@@ -95,9 +95,10 @@ def evolved(
     folders: list[Path], episodes: int
 ) -> dict[tuple[str, int], list[tuple[SuccessRate, int]]]:
     """(initial population: random or seeded, or "greedy" for the greedy learner, or
-    "greedy-actions" for it from the actions alone (``init = "actions"``), plus
-    "+predictive" when the env offered the predictive conditions; difficulty) -> the held-out
-    success and the generations of each run's best tree."""
+    "greedy-actions" for it from the actions alone (``init = "actions"``), "-scouts" added
+    with scouting climbs (``learner.scouts``), plus "+predictive" when the env offered the
+    predictive conditions; difficulty) -> the held-out success and the generations of each
+    run's best tree."""
     groups: dict[tuple[str, int], list[tuple[SuccessRate, int]]] = {}
     for root in folders:
         for cfg_file in sorted(root.rglob("config.toml")):
@@ -112,6 +113,8 @@ def evolved(
             init = cfg["population"]["init"]
             if cfg.get("learner", {}).get("kind", "gp") == "greedy":
                 init = "greedy-actions" if init == "actions" else "greedy"
+                if cfg["learner"].get("scouts", 0):
+                    init += "-scouts"
             if cfg["env"].get("predictive", False):
                 init += "+predictive"
             key = (init, int(cfg["env"].get("difficulty", 2)))
@@ -129,6 +132,8 @@ LABELS = {
     "greedy-actions": "greedy learner from the actions (pooled [Wilson 95 %])",
     "greedy-actions+predictive": "greedy learner from the actions, predictive "
     "(pooled [Wilson 95 %])",
+    "greedy-actions-scouts+predictive": "greedy learner from the actions, scouting climbs "
+    "first, predictive (pooled [Wilson 95 %])",
 }
 
 
