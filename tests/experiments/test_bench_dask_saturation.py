@@ -1,20 +1,13 @@
 """experiments/bench_dask_saturation.py: each arm's settings reach the cluster and go away."""
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 from evobt.evo import backends
 
-ROOT = Path(__file__).resolve().parents[2]
+from .scripts import load_script
 
 
 def load():
-    path = ROOT / "experiments" / "bench_dask_saturation.py"
-    spec = importlib.util.spec_from_file_location("bench_dask_saturation", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("bench_dask_saturation")
 
 
 def test_an_arm_starts_its_cluster_with_its_settings_and_puts_the_plain_ones_back(monkeypatch):

@@ -1,17 +1,12 @@
 """experiments/bench_jump_memo.py: both ways run, agree, and the memo computes fewer."""
 
-import importlib.util
 import re
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+from .scripts import load_script
 
 
 def test_the_memo_bench_plays_both_ways_and_reports_fewer_predictions(capsys):
-    path = ROOT / "experiments" / "bench_jump_memo.py"
-    spec = importlib.util.spec_from_file_location("bench_jump_memo", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("bench_jump_memo")
     mod.main(["--neighbours", "6", "--levels", "1", "--repeat", "1"])
     out = capsys.readouterr().out
     assert "6 episodes (6 neighbours x 1 levels)" in out

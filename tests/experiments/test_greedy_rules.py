@@ -1,21 +1,12 @@
 """experiments/greedy_rules.py: the decision list and its one-edit neighbourhood."""
 
-import importlib.util
-import sys
-from pathlib import Path
-
 from evobt.bt import to_text
 
-ROOT = Path(__file__).resolve().parents[2]
+from .scripts import load_script
 
 
 def load():
-    path = ROOT / "experiments" / "greedy_rules.py"
-    spec = importlib.util.spec_from_file_location("greedy_rules", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["greedy_rules"] = mod
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("greedy_rules")
 
 
 def test_a_decision_list_is_rules_in_order_then_the_default():

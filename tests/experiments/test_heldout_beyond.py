@@ -1,20 +1,14 @@
 """experiments/heldout_beyond.py: a study's runs on the held-out levels after those it played."""
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+from .scripts import ROOT, load_script
+
 STUDY = ROOT / "results" / "reference" / "platformer_scouts_study"
 
 
 def load():
-    path = ROOT / "experiments" / "heldout_beyond.py"
-    spec = importlib.util.spec_from_file_location("heldout_beyond", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("heldout_beyond")
 
 
 def test_each_run_plays_the_held_out_levels_after_the_skipped_ones(monkeypatch):

@@ -1,22 +1,16 @@
 """experiments/reproduce.py: the table of reference results, the comparison, the safe default."""
 
-import importlib.util
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
 from evobt.evo.cli.main import build_parser
 
-ROOT = Path(__file__).parents[2]
+from .scripts import ROOT, load_script
 
 
 def _load():
-    spec = importlib.util.spec_from_file_location("reproduce", ROOT / "experiments/reproduce.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["reproduce"] = mod  # dataclasses look their module up
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("reproduce")
 
 
 rep = _load()
