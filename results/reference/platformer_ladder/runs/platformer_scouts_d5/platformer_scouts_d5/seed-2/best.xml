@@ -1,0 +1,45 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <Inverter>
+          <obstacle_in_cell_0/>
+        </Inverter>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Inverter>
+          <path_clear/>
+        </Inverter>
+        <jump/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Inverter>
+          <pit_ahead/>
+        </Inverter>
+        <move_right/>
+      </ReactiveSequence>
+      <ReactiveFallback>
+        <ReactiveSequence>
+          <Inverter>
+            <jump_lands_safe/>
+          </Inverter>
+          <jump_right/>
+        </ReactiveSequence>
+        <run_right/>
+      </ReactiveFallback>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="jump"/>
+    <Condition ID="jump_lands_safe"/>
+    <Action ID="jump_right"/>
+    <Action ID="move_right"/>
+    <Condition ID="obstacle_in_cell_0"/>
+    <Condition ID="path_clear"/>
+    <Condition ID="pit_ahead"/>
+    <Action ID="run_right"/>
+    <Action ID="shoot"/>
+  </TreeNodesModel>
+</root>
