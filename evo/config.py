@@ -177,9 +177,9 @@ SCHEMA: dict[str, Any] = {
             int,
             0,
             "an integer from 0 to 1000 (greedy, with restarts and restart_levels: the first "
-            "scouts climbs each "
-            "start from a new first population as population.init says and end after at most "
-            "scout_steps steps; the climbs after them start as restart_from says; 0: off)",
+            "scouts climbs each start from a new first population as population.init says "
+            "and end after at most scout_steps steps; the climbs after them start as "
+            "restart_from says; 0: off)",
             minimum=0,
             maximum=1000,
         ),

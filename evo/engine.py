@@ -422,6 +422,7 @@ class Evolution:
                 e4, h4 = self._update_champion(nxt)
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
+            # a scout's successor while it is a scout starts afresh, after them restart_from
             if lc.restart_from == "champion" and climb + 1 >= lc.scouts:
                 nxt = self._champion_start(nxt)
             else:
