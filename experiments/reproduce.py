@@ -215,6 +215,15 @@ REFERENCES: dict[str, Reference] = {
         "about 40 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_scouts_reorder_ablation": _platformer_default(
+        "the platformer default's ablation: rules also moved (learner.reorder = true) with "
+        "the scouting climbs, 5 seeds",
+        "platformer_scouts_reorder_ablation",
+        5,
+        ("learner.reorder=true", "name=platformer_scouts_reorder"),
+        "about 20 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_v200_ablation": _platformer_default(
         "the platformer default's ablation: new climbs from the actions, the champion chosen "
         "on 200 validation levels, 5 seeds",
