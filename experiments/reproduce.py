@@ -224,6 +224,15 @@ REFERENCES: dict[str, Reference] = {
         "about 20 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_scout_steps4_ablation": _platformer_default(
+        "the platformer default's ablation: scouting climbs of 4 steps (learner.scout_steps "
+        "= 4), 12 steps, 5 seeds",
+        "platformer_scout_steps4_ablation",
+        5,
+        ("generations=12", "learner.scout_steps=4", "name=platformer_scout_steps4"),
+        "about 20 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_v200_ablation": _platformer_default(
         "the platformer default's ablation: new climbs from the actions, the champion chosen "
         "on 200 validation levels, 5 seeds",
