@@ -22,6 +22,8 @@ import math
 import os
 import statistics
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from evobt.evo import backends
 from evobt.evo.bench.generation import generation_tasks, platformer_config
@@ -42,15 +44,22 @@ def timed_maps(backend: backends.Backend, tasks: list, maps: int) -> list[float]
     return out
 
 
-def arm(tasks: list, extra: dict, maps: int, workers: int) -> list[float]:
-    """The map times of one LocalCluster with ``extra`` dask settings."""
+@contextmanager
+def cluster_settings(extra: dict) -> Iterator[None]:
+    """The dask backend's LocalCluster settings with ``extra`` on top, the plain ones back
+    afterwards."""
     plain = backends.LOCAL_CLUSTER_CONFIG
     backends.LOCAL_CLUSTER_CONFIG = {**plain, **extra}
     try:
-        with backends.DaskBackend(workers=workers) as b:
-            return timed_maps(b, tasks, maps)
+        yield
     finally:
         backends.LOCAL_CLUSTER_CONFIG = plain
+
+
+def arm(tasks: list, extra: dict, maps: int, workers: int) -> list[float]:
+    """The map times of one LocalCluster with ``extra`` dask settings."""
+    with cluster_settings(extra), backends.DaskBackend(workers=workers) as b:
+        return timed_maps(b, tasks, maps)
 
 
 def fresh(rounds: int, workers: int) -> None:
@@ -58,14 +67,10 @@ def fresh(rounds: int, workers: int) -> None:
     from evobt.evo.bench.generation import bench_generation
 
     tasks = generation_tasks(platformer_config())
-    plain = backends.LOCAL_CLUSTER_CONFIG
     for _ in range(rounds):
         for name, extra in ARMS.items():
-            backends.LOCAL_CLUSTER_CONFIG = {**plain, **extra}
-            try:
+            with cluster_settings(extra):
                 r = bench_generation(tasks, workers=workers, backends=("serial", "process", "dask"))
-            finally:
-                backends.LOCAL_CLUSTER_CONFIG = plain
             share = r[f"dask-{workers}"]["efficiency"] / r["independent"]["ceiling"]
             print(f"platformer {name}: dask {share:.2f} of the ceiling", flush=True)
 

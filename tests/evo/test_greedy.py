@@ -909,8 +909,9 @@ def scouting(**over):
     )
 
 
-def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champion():
-    evo = Evolution(toy_config(**scouting()), None, progress=False)
+def spy_starts(evo):
+    """Where each new climb of ``evo`` starts, in order: ("init" or "champion", the climb
+    under way when it was asked for)."""
     starts = []
     first, champion = evo._breed_first, evo._champion_start
 
@@ -923,6 +924,12 @@ def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champi
         return champion(stuck)
 
     evo._breed_first, evo._champion_start = spy_first, spy_champion
+    return starts
+
+
+def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champion():
+    evo = Evolution(toy_config(**scouting()), None, progress=False)
+    starts = spy_starts(evo)
     evo.run(6)
     # two scouts of 2 steps each (the last step's row is the next climb's first)
     assert [r["climb"] for r in evo.logbook][:5] == [0, 0, 1, 1, 2]
@@ -932,11 +939,9 @@ def test_scouting_climbs_take_scout_steps_each_then_climbs_go_on_from_the_champi
 
 def test_a_stuck_scout_ends_early_and_still_counts_as_a_scout():
     evo = Evolution(toy_config(**scouting(learner__patience=1, learner__scout_steps=4)), None)
-    starts = []
-    first, champion = evo._breed_first, evo._champion_start
-    evo._breed_first = lambda restart=False: starts.append("init") or first(restart=restart)
-    evo._champion_start = lambda stuck: starts.append("champion") or champion(stuck)
+    spied = spy_starts(evo)
     evo.run(8)
+    starts = [kind for kind, _climb in spied]
     climbs = [r["climb"] for r in evo.logbook]
     scout_rows = [climbs.count(c) for c in (0, 1)]
     assert max(scout_rows) < 4  # both scouts stuck before their 4 steps
