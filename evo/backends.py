@@ -113,12 +113,18 @@ def stop_pool(pool: ProcessPoolExecutor) -> None:
     """End ``pool`` now: queued work is cancelled and running workers are terminated (after
     an interrupt, a signal or a failure; the work in flight is lost, the checkpoint is not)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         if p.is_alive():
             p.terminate()
     for p in procs:
         p.join(timeout=5)
+    # The pool's manager thread closes its wake-up pipe when it ends; at exit, Python 3.11's
+    # concurrent.futures writes to that pipe without a lock, and a close racing that write
+    # printed "OSError: Bad file descriptor" after a SIGTERM. Wait for the thread here.
+    if manager is not None:
+        manager.join(timeout=5)
 
 
 class ProcessBackend(Backend):

@@ -660,3 +660,21 @@ def test_numpy_numbers_in_a_checkpoint_are_stored_as_plain_numbers():
     assert back["a"][:2] == [0.1, 7] and back["a"][2] != back["a"][2] and back["b"] == [0.5]
     with pytest.raises(TypeError, match="plain data only"):
         checkpoint_text({"x": object()})
+
+
+def test_stopping_a_pool_waits_for_its_manager_thread_so_exit_writes_to_no_closed_pipe():
+    # A run stopped by SIGTERM once printed Python 3.11's "OSError: Bad file descriptor" at
+    # exit: concurrent.futures wrote to the manager thread's wake-up pipe as that thread
+    # closed it. stop_pool returns only when that thread has ended, its pipe closed.
+    from concurrent.futures import process as cf_process
+
+    from evobt.evo.backends import process_pool, stop_pool
+
+    pool = process_pool(2)
+    futures = [pool.submit(time.sleep, 5) for _ in range(4)]
+    assert _wait_for(lambda: any(f.running() for f in futures), 30)
+    manager = pool._executor_manager_thread
+    wakeup = cf_process._threads_wakeups[manager]
+    stop_pool(pool)
+    assert not manager.is_alive()
+    assert wakeup._closed
