@@ -17,7 +17,7 @@ What every environment shares lives here, once: the train and held-out seed rang
 (:meth:`BTEnv.seeds`), option and fitness-weight validation (:meth:`BTEnv.check_options`,
 :meth:`BTEnv.check_weights`), the gymnasium action lookup (:meth:`BTEnv.action_name`), the
 success metric (:meth:`BTEnv.success`), and the physics hooks benchmarks time
-(:meth:`BTEnv.physics_space`, :meth:`BTEnv.bare_physics`). Each environment keeps its own
+(:meth:`BTEnv.physics_stepper`, :meth:`BTEnv.bare_physics`). Each environment keeps its own
 wording of these errors in :attr:`BTEnv.errors`. :func:`evobt.envs.checker.check_env` checks
 a new environment against this interface.
 """
@@ -35,6 +35,7 @@ import numpy as np
 from evobt.bt.planning import ActionTemplate
 from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary
+from evobt.envs.stepping import Stepper
 
 LeafFn = Callable[[], "Status | bool"]
 
@@ -193,9 +194,10 @@ class BTEnv(ABC):
 
     # -- physics, for benchmarks -------------------------------------------------------------
 
-    def physics_space(self) -> Any:
-        """The pymunk ``Space`` of the current episode (after :meth:`reset`), whose ``step``
-        benchmarks time inside episodes; None when the env has no such space."""
+    def physics_stepper(self) -> Stepper | None:
+        """The :class:`~evobt.envs.stepping.Stepper` of the current episode's physics (after
+        :meth:`reset`), whose ``c_step`` benchmarks time inside episodes; None when the env
+        has no pymunk physics."""
         return None
 
     def bare_physics(self, seed: int) -> Callable[[int], None] | None:

@@ -41,6 +41,7 @@ from evobt.envs.fetch.leaves import LEAVES, MAX_SPEED, LeafFn, leaf_specs
 from evobt.envs.fetch.navigation import INF, Box, Grid
 from evobt.envs.fetch.scenarios import SCENARIOS, Scenario, scenario
 from evobt.envs.fetch.world import HOLD_DIST, World
+from evobt.envs.stepping import Stepper
 
 #: a held object farther than this from its grip point has slipped out
 SLIP_DIST = 0.25
@@ -83,7 +84,6 @@ class FetchEnv(BTEnv):
         self.max_steps = max_steps
         self.dt = 1.0 / self.physics_hz
         self.tick_dt = self.dt * self.steps_per_tick
-        self._step_range = range(self.steps_per_tick)
         sc = self.scenario
         self._specs = leaf_specs(spare=sc.blocked or sc.doomed, doomed=sc.doomed)
         self._vocabulary = Vocabulary(
@@ -197,10 +197,7 @@ class FetchEnv(BTEnv):
         w.drive(vx, vy)
         x0 = self.rx
         y0 = self.ry
-        step = w.space.step  # World.step written out; looked up per period (benchmarks time it)
-        dt = self.dt
-        for _ in self._step_range:
-            step(dt)
+        w.stepper.run(self.steps_per_tick)
         steps = self.steps + self.steps_per_tick
         self.steps = steps
         self.ticks += 1
@@ -321,8 +318,8 @@ class FetchEnv(BTEnv):
 
         return fetch_axes(self)
 
-    def physics_space(self) -> Any:
-        return None if self.world is None else self.world.space
+    def physics_stepper(self) -> Stepper | None:
+        return None if self.world is None else self.world.stepper
 
     def bare_physics(self, seed: int) -> Callable[[int], None]:
         """The layout's world freshly built, the robot driven at a constant velocity."""

@@ -21,6 +21,7 @@ import math
 import pymunk
 from evobt.envs.fetch.layout import OBJECT_R, ROBOT_R, Layout
 from evobt.envs.fetch.navigation import Box
+from evobt.envs.stepping import Stepper
 
 ROBOT_MASS = 5.0
 DRIVE_FORCE = 40.0  # N: at most 8 m/s^2 for the robot
@@ -88,6 +89,7 @@ class World:
         space.iterations = 10
         space.collision_slop = 0.005  # metres (the default 0.1 is meant for pixels)
         self.space = space
+        self.stepper = Stepper(space, dt)  #: the physics steps (benchmarks time them)
         static = space.static_body
         self.wall_shapes: list[pymunk.Shape] = [self._box_shape(b) for b in layout.walls]
         space.add(*self.wall_shapes)  # one call, the same shapes added in the same order
@@ -179,9 +181,7 @@ class World:
 
     def step(self, n: int) -> None:
         """Advance ``n`` fixed physics steps."""
-        step, dt = self.space.step, self.dt
-        for _ in range(n):
-            step(dt)
+        self.stepper.run(n)
 
     def grasp(self, i: int) -> None:
         """Close the gripper on object ``i`` (which must be near; the caller checks)."""

@@ -40,6 +40,7 @@ from evobt.envs.platformer.level import (
 )
 from evobt.envs.platformer.sensors import Senses, TileGrid
 from evobt.envs.platformer.world import World
+from evobt.envs.stepping import Stepper
 
 SUCCESS, FAILURE, RUNNING = Status.SUCCESS, Status.FAILURE, Status.RUNNING
 
@@ -443,19 +444,13 @@ class PlatformerEnv(BTEnv):
         self._stall_since = self.world.time
         self._senses.update()
 
-    def physics_space(self) -> Any:
-        return None if self.world is None else self.world.space
+    def physics_stepper(self) -> Stepper | None:
+        return None if self.world is None else self.world.stepper
 
     def bare_physics(self, seed: int) -> Callable[[int], None]:
         """The level's world freshly built, the player standing at the start."""
         world = World(self.level_for(seed), self.params, self.dt, self.steps_per_tick)
-        step, dt = world.space.step, self.dt
-
-        def run(n: int) -> None:
-            for _ in range(n):
-                step(dt)
-
-        return run
+        return world.stepper.run
 
     def render(self, width: int = 480, height: int = 270) -> np.ndarray:
         """Headless RGB frame (camera on the player); see :mod:`.render`."""

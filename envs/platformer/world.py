@@ -22,6 +22,7 @@ import math
 
 import pymunk
 from evobt.envs.platformer.level import Level, PhysicsParams
+from evobt.envs.stepping import Stepper
 
 try:  # pymunk's C functions: the per-period reads and writes without Vec2d objects
     from pymunk._chipmunk_cffi import ffi as _ffi
@@ -176,7 +177,6 @@ class World:
         self.dt = dt
         self.steps_per_tick = steps_per_tick
         self.tick_dt = dt * steps_per_tick
-        self._step_range = range(steps_per_tick)
         # the most speed change one period allows, on the ground and in the air
         self._ground_dv = params.ground_accel * self.tick_dt
         self._air_dv = params.air_accel * self.tick_dt
@@ -186,6 +186,7 @@ class World:
         space.gravity = (0.0, -params.gravity)
         space.collision_slop = 0.01
         self.space = space
+        self.stepper = Stepper(space, dt)  #: the physics steps (benchmarks time them)
 
         static = space.static_body
         shapes = []
@@ -324,10 +325,7 @@ class World:
         dvx, dvy = self._controls(move, jump, shoot, v.x, v.y)
         if dvx != 0.0 or dvy != 0.0:
             _APPLY_IMPULSE(ptr, (dvx, dvy), (0, 0))  # mass 1: impulse = velocity change
-        step = self.space.step  # looked up per period: a benchmark may time the steps
-        dt = self.dt
-        for _ in self._step_range:
-            step(dt)
+        self.stepper.run(self.steps_per_tick)
         t = self.tick_dt
         self.physics_steps += self.steps_per_tick
         self.time += t
@@ -406,8 +404,7 @@ class World:
         if dvx != 0.0 or dvy != 0.0:
             pb.apply_impulse_at_local_point((dvx, dvy))
         t = self.tick_dt
-        for _ in range(self.steps_per_tick):
-            self.space.step(self.dt)
+        self.stepper.run(self.steps_per_tick)
         self.physics_steps += self.steps_per_tick
         self.time += t
         self.ticks += 1

@@ -37,12 +37,12 @@ def episode_cost(env: BTEnv, tree: Node, seed: int) -> dict[str, float]:
 
     The episode runs four times (it is deterministic): once timing ``reset``, each
     ``runner.tick()`` and each ``env.advance()``; once recording what every leaf returns; once
-    timing each ``space.step`` call (:func:`episode_physics_seconds`); and the tree alone,
-    replaying the recorded leaf results through C-level iterators. Then ``tree`` = the replay,
-    ``leaves`` = tick time - tree (conditions, actions, path planning), ``physics`` = the timed
-    steps, ``env_glue`` = advance time - physics (pymunk's Python wrapper excluded, the env's
-    own per-period work: state reads, sensors, contacts, bookkeeping), ``reset``; plus
-    ``ticks``, ``steps``, ``leaf_calls``. A part measured below zero by noise is 0."""
+    timing each physics step, Chipmunk's C step (:func:`episode_physics_seconds`); and the
+    tree alone, replaying the recorded leaf results through C-level iterators. Then ``tree`` =
+    the replay, ``leaves`` = tick time - tree (conditions, actions, path planning),
+    ``physics`` = the timed steps, ``env_glue`` = advance time - physics (the env's own
+    per-period work: state reads, sensors, contacts, bookkeeping), ``reset``; plus ``ticks``,
+    ``steps``, ``leaf_calls``. A part measured below zero by noise is 0."""
     pc = time.perf_counter
     t0 = pc()
     env.reset(seed=seed)

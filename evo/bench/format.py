@@ -49,9 +49,9 @@ def _environments(p: Mapping[str, Any], f: Mapping[str, Any]) -> list[str]:
             [
                 "env",
                 "steps/s under BT",
-                "bare space.step, fresh scene",
+                "bare C steps, fresh scene",
                 "overhead",
-                "space.step inside the episodes",
+                "C steps inside the episodes",
                 "overhead",
                 "env.reset ms",
             ],

@@ -1,5 +1,5 @@
 """Environments under BT control against their bare physics: steps per second, on any
-:class:`~evobt.envs.base.BTEnv` that offers its physics (:meth:`BTEnv.physics_space`,
+:class:`~evobt.envs.base.BTEnv` that offers its physics (:meth:`BTEnv.physics_stepper`,
 :meth:`BTEnv.bare_physics`)."""
 
 from __future__ import annotations
@@ -52,25 +52,25 @@ def _timer_overhead_s(n: int = 2000) -> float:
 
 
 def episode_physics_seconds(env: BTEnv, tree: Node, seed: int) -> tuple[float, int]:
-    """Run one episode and time every ``space.step`` call inside it (the physics of the very
+    """Run one episode and time every physics step inside it (Chipmunk's C step on the very
     scene the tree plays: moving bodies, contacts, spawned enemies). Returns (seconds, number
-    of steps); the timer's own cost is subtracted. Needs :meth:`BTEnv.physics_space`."""
+    of steps); the timer's own cost is subtracted. Needs :meth:`BTEnv.physics_stepper`."""
     pc = time.perf_counter
     acc = [0.0, 0]
 
     def instrument(e: BTEnv) -> None:
-        space = e.physics_space()
-        if space is None:
-            raise ValueError(f"{type(e).__name__} offers no physics space to time")
-        real = space.step
+        stepper = e.physics_stepper()
+        if stepper is None:
+            raise ValueError(f"{type(e).__name__} offers no physics stepper to time")
+        real = stepper.c_step
 
-        def timed(dt: float) -> None:
+        def timed(handle: object, dt: float) -> None:
             t0 = pc()
-            real(dt)
+            real(handle, dt)
             acc[0] += pc() - t0
             acc[1] += 1
 
-        space.step = timed  # an instance attribute shadows the method for this world only
+        stepper.c_step = timed  # this world's stepper only
 
     run_episode(env, tree, seed, on_reset=instrument)
     return max(0.0, acc[0] - acc[1] * _timer_overhead_s()), int(acc[1])
@@ -78,11 +78,12 @@ def episode_physics_seconds(env: BTEnv, tree: Node, seed: int) -> tuple[float, i
 
 def bench_platformer(quick: bool = False, n_levels: int | None = None) -> dict[str, float]:
     """Platformer, side by side: episodes of a mid-size tree (steps/s and ticks/s under BT
-    control, reset excluded), bare ``space.step`` on the same levels (freshly built, the
-    player standing at the start), and the time to rebuild a level's world.
+    control, reset excluded), bare physics steps (Chipmunk's C step) on the same levels
+    (freshly built, the player standing at the start), and the time to rebuild a level's
+    world.
 
     Keys: ``bt_steps_per_s``, ``bt_ticks_per_s``, ``bare_steps_per_s``, ``overhead_ratio``
-    (bare rate / BT rate), ``scene_steps_per_s`` (the ``space.step`` calls inside the same
+    (bare rate / BT rate), ``scene_steps_per_s`` (the C steps inside the same
     episodes, timed one by one: see :func:`episode_physics_seconds`), ``scene_overhead_ratio``
     (scene rate / BT rate), ``reset_ms`` (world rebuild, :meth:`BTEnv.bare_physics`),
     ``env_reset_ms`` (``env.reset`` with the level cached), ``episode_ms`` (mean wall time
@@ -155,13 +156,13 @@ def bench_fetch(
     quick: bool = False, scenario: str = "basic", n_seeds: int | None = None
 ) -> dict[str, float | str]:
     """Fetch: the scenario's reference tree on training seeds, one process, against bare
-    physics (``space.step`` only, robot driven at a constant velocity) of the same scenes and
+    physics (C steps only, robot driven at a constant velocity) of the same scenes and
     step counts, interleaved.
 
     Keys: ``episodes_per_s`` and ``steps_per_s`` under BT control (layouts cached, as in GP
     where seeds repeat), ``cold_*`` the same with layouts built, ``bare_steps_per_s``,
     ``overhead`` (BT time per step / bare time per step), ``scene_steps_per_s`` and
-    ``scene_overhead`` (the same against the ``space.step`` calls timed inside the episodes,
+    ``scene_overhead`` (the same against the C steps timed inside the episodes,
     :func:`episode_physics_seconds`), ``reset_ms`` (``env.reset``, layout
     cached), ``mean_steps_per_episode``, ``success_rate``."""
     from evobt.envs.fetch.env import FetchEnv

@@ -63,7 +63,7 @@ def _episodes(report: Mapping[str, Any]) -> str:
             "episodes/s per core",
             "ms per episode",
             "physics steps/s under BT",
-            "bare space.step, fresh scene",
+            "bare C steps, fresh scene",
             "episode time / its physics",
             "cost split",
         ],

@@ -40,7 +40,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "bench",
         help="performance report: BT runner, environments, backends, cache, cost model",
         description="Measure, side by side in one run: BT ticks/s against py_trees, physics "
-        "steps/s under BT control against bare space.step, evaluations/s of one generation on "
+        "steps/s under BT control against bare physics steps, evaluations/s of one generation on "
         "every backend, the fitness cache in a real run, and where an episode's time goes.",
     )
     b.add_argument("--quick", action="store_true", help="small sizes (well under a minute)")

@@ -1,0 +1,135 @@
+"""Episodes per second of two versions of evobt, side by side on one machine.
+
+    python experiments/bench_versions.py OLD_REV [NEW_REV] [--rounds 6] [--levels 20]
+
+Each revision (any git revision; NEW_REV defaults to the working tree) is exported to a
+temporary folder and imported from there as ``evobt`` in its own worker process; the workers
+alternate, old then new, ``--rounds`` times, so a change of the machine's load hits both
+alike. A worker plays fixed episodes (the bench's mid-size platformer tree on ``--levels``
+training levels; the lecture's fetch tree on as many basic seeds), each ``--repeats`` times,
+and reports each episode's minimum wall time (reset included): a time slice lost to another
+process lands in one repetition, not in the minimum. Printed: per version the median over
+rounds of milliseconds per episode and episodes per second per core, and new / old.
+The episodes' metrics must be the same in both versions (a speed change that changes a
+result is a bug); the script says so when they are not.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+from io import BytesIO
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+FOLDERS = ("bt", "evo", "envs")
+
+WORKER = r"""
+import json, sys, time
+import evobt.envs
+from evobt.bt import parse
+from evobt.envs.episode import run_episode
+from evobt.envs.fetch.env import FetchEnv
+from evobt.envs.fetch.scenarios import LECTURE_TREE
+from evobt.envs.platformer.env import PlatformerEnv
+from evobt.evo.bench.physics import PLATFORMER_MID_TREE
+
+levels, repeats = int(sys.argv[1]), int(sys.argv[2])
+if not evobt.envs.__path__[0].startswith(sys.argv[3]):  # an installed evobt came first
+    sys.exit(f"imported evobt from {evobt.envs.__path__[0]}, not from {sys.argv[3]}")
+out = {}
+for name, env, text in (
+    ("platformer", PlatformerEnv(), PLATFORMER_MID_TREE),
+    ("fetch", FetchEnv(scenario="basic"), LECTURE_TREE),
+):
+    tree = parse(text, env.vocabulary())
+    seeds = env.seeds("train", levels)
+    metrics = [run_episode(env, tree, s).metrics for s in seeds]  # warm caches, first calls
+    total = 0.0
+    for s in seeds:
+        best = float("inf")
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            run_episode(env, tree, s)
+            best = min(best, time.perf_counter() - t0)
+        total += best
+    out[name] = {"ms_per_episode": total / len(seeds) * 1e3, "metrics": repr(metrics)}
+print(json.dumps(out))
+"""
+
+
+def export(rev: str | None, into: Path) -> Path:
+    """The code folders of git revision ``rev`` (None: the working tree) under
+    ``into/evobt/``, importable with ``into`` on sys.path (evobt is a namespace package)."""
+    pkg = into / "evobt"
+    pkg.mkdir(parents=True)
+    if rev is None:
+        for f in FOLDERS:
+            (pkg / f).symlink_to(ROOT / f, target_is_directory=True)
+        return into
+    data = subprocess.run(
+        ["git", "-C", str(ROOT), "archive", "--format=tar", rev, *FOLDERS],
+        check=True,
+        capture_output=True,
+    ).stdout
+    with tarfile.open(fileobj=BytesIO(data)) as tar:
+        tar.extractall(pkg, filter="data")
+    return into
+
+
+def run_worker(path: Path, levels: int, repeats: int) -> dict:
+    env = {"PYTHONPATH": str(path), "PATH": "/usr/bin:/bin"}
+    done = subprocess.run(
+        [sys.executable, "-c", WORKER, str(levels), str(repeats), str(path)],
+        check=True,
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=path,
+    )
+    return json.loads(done.stdout)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("old", help="the old git revision, e.g. HEAD~3")
+    ap.add_argument("new", nargs="?", help="the new git revision (default: the working tree)")
+    ap.add_argument("--rounds", type=int, default=6, help="old/new pairs of workers")
+    ap.add_argument("--levels", type=int, default=20, help="episodes per env")
+    ap.add_argument("--repeats", type=int, default=3, help="runs of each episode (minimum)")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = {
+            "old": export(args.old, Path(tmp) / "old"),
+            "new": export(args.new, Path(tmp) / "new"),
+        }
+        runs: dict[str, list[dict]] = {"old": [], "new": []}
+        for r in range(args.rounds):
+            for which in ("old", "new"):
+                runs[which].append(run_worker(paths[which], args.levels, args.repeats))
+            print(f"round {r + 1}/{args.rounds} done", file=sys.stderr)
+    label = {"old": args.old, "new": args.new or "working tree"}
+    same = True
+    for env in ("platformer", "fetch"):
+        med = {w: statistics.median(x[env]["ms_per_episode"] for x in runs[w]) for w in runs}
+        for w in ("old", "new"):
+            print(
+                f"{env:10s} {w} ({label[w]}): {med[w]:.3f} ms per episode, "
+                f"{1e3 / med[w]:.0f} episodes/s per core (median of {args.rounds} rounds)"
+            )
+        print(f"{env:10s} new / old: {med['new'] / med['old']:.3f} of the time per episode")
+        if runs["old"][0][env]["metrics"] != runs["new"][0][env]["metrics"]:
+            same = False
+            print(f"{env:10s} the episodes' metrics differ between the versions")
+    if same:
+        print("the episodes' metrics are the same in both versions")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
