@@ -39,7 +39,7 @@ from evobt.envs.platformer.level import (
     generate_level,
 )
 from evobt.envs.platformer.sensors import Senses, TileGrid
-from evobt.envs.platformer.world import World
+from evobt.envs.platformer.world import LevelGeometry, World
 from evobt.envs.stepping import Stepper
 
 SUCCESS, FAILURE, RUNNING = Status.SUCCESS, Status.FAILURE, Status.RUNNING
@@ -74,7 +74,9 @@ EXTRA_CONDITIONS = (
 #: conditions that predict instead of look: added with the option ``predictive = true``
 PREDICTIVE_CONDITIONS = ("jump_lands_safe", "enemy_near")
 ACTIONS = ("move_right", "move_left", "run_right", "jump", "jump_right", "shoot", "idle")
-_LEVEL_CACHE_SIZE = 256
+#: levels kept with their grid and geometry: a greedy run's working set (the training levels of
+#: its climbs, 50 held-out and 200 validation levels) fits, so no level is generated twice
+_LEVEL_CACHE_SIZE = 1024
 
 
 def _check_number(name: str, value: Any, lo: float, hi: float, integer: bool) -> Any:
@@ -142,7 +144,7 @@ class PlatformerEnv(BTEnv):
         self.fixed_level: Level | None = level
         self.params = PhysicsParams()
         self.dt = 1.0 / self.physics_hz
-        self._levels: dict[int, tuple[Level, TileGrid]] = {}
+        self._levels: dict[int, tuple[Level, TileGrid, LevelGeometry]] = {}
         self._pad = self.field // 2 + 3
         self._senses = Senses(self.field)
         self._ctl = [0.0, False, False]  # wanted speed, jump, shoot: for this control period
@@ -166,16 +168,16 @@ class PlatformerEnv(BTEnv):
 
     def level_for(self, seed: int) -> Level:
         """The level episode ``seed`` is played on (generated, or the fixed level)."""
-        return self._level_and_grid(seed)[0]
+        return self._level_entry(seed)[0]
 
-    def _level_and_grid(self, seed: int) -> tuple[Level, TileGrid]:
+    def _level_entry(self, seed: int) -> tuple[Level, TileGrid, LevelGeometry]:
         got = self._levels.get(seed)
         if got is None:
             if self.fixed_level is not None:
                 level = self.fixed_level
             else:
                 level = generate_level(seed, self.difficulty, self.level_length, self.params)
-            got = (level, TileGrid(level, self._pad))
+            got = (level, TileGrid(level, self._pad), LevelGeometry.of(level))
             if len(self._levels) >= _LEVEL_CACHE_SIZE:
                 self._levels.pop(next(iter(self._levels)))
             self._levels[seed] = got
@@ -278,7 +280,7 @@ class PlatformerEnv(BTEnv):
 
         def jump_right() -> Status:
             # at least walking speed; a run in progress keeps its speed
-            vx = S.world.player.velocity.x
+            vx = S.world.velocity_x()
             target = walk if vx < walk else (run if vx > run else vx)
             if ctl[0] < target:
                 ctl[0] = target
@@ -338,9 +340,9 @@ class PlatformerEnv(BTEnv):
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
             raise ValueError(f"seed {seed!r}: must be an integer")
         seed = int(seed)
-        level, grid = self._level_and_grid(seed)
+        level, grid, geometry = self._level_entry(seed)
         self.seed = seed
-        self.world = World(level, self.params, self.dt, self.steps_per_tick)
+        self.world = World(level, self.params, self.dt, self.steps_per_tick, geometry=geometry)
         self._senses.attach(self.world, grid)
         self._ctl[0], self._ctl[1], self._ctl[2] = 0.0, False, False
         self._stall_mark = self.world.max_x
@@ -449,7 +451,8 @@ class PlatformerEnv(BTEnv):
 
     def bare_physics(self, seed: int) -> Callable[[int], None]:
         """The level's world freshly built, the player standing at the start."""
-        world = World(self.level_for(seed), self.params, self.dt, self.steps_per_tick)
+        level, _, geometry = self._level_entry(seed)
+        world = World(level, self.params, self.dt, self.steps_per_tick, geometry=geometry)
         return world.stepper.run
 
     def render(self, width: int = 480, height: int = 270) -> np.ndarray:

@@ -226,7 +226,7 @@ class Senses:
             self.grid,
             w.px,
             w.py,
-            w.player.velocity.x,
+            w.velocity_x(),
             tuple([(e.x, e.y, e.speed * e.direction) for e in w.enemies]),
         )
         memo = self.jump_memo
@@ -248,7 +248,7 @@ class Senses:
         row_lo, row_hi = 1 - pad, g.height + pad - 2  # the rows TileGrid.index clamps to
         col_lo, col_hi = 1 - pad, g.width + pad - 2
         x, y = w.px, w.py
-        vx = w.player.velocity.x
+        vx = w.velocity_x()
         walk, run = p.walk_speed, p.run_speed
         target = walk if vx < walk else (run if vx > run else vx)
         vy = p.jump_speed

@@ -19,6 +19,7 @@ Design choices (they matter for speed and exactness):
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import pymunk
 from evobt.envs.platformer.level import Level, PhysicsParams
@@ -85,38 +86,23 @@ class Enemy:
         self.uid = -1  #: spawn order in the episode (snapshots name enemies by it)
 
 
-_RECTS: dict[tuple[str, ...], tuple[tuple[int, int, int, int], ...]] = {}
+@dataclass(frozen=True)
+class LevelGeometry:
+    """What a World builds from its level's tiles, computed once per level (the env keeps it
+    with the level): ``solid``, the tiles as flat bytes, row 0 (the bottom) first, 1 where
+    :meth:`Level.is_solid`; ``rects``, the solid tiles merged (:func:`merge_rectangles`)."""
 
+    solid: bytes
+    rects: tuple[tuple[int, int, int, int], ...]
 
-def _merged(level: Level) -> tuple[tuple[int, int, int, int], ...]:
-    """:func:`merge_rectangles` of ``level``, cached by its rows (it is a pure function of
-    them), so a reset to a level seen before does not merge its tiles again."""
-    rects = _RECTS.get(level.rows)
-    if rects is None:
-        rects = tuple(merge_rectangles(level))
-        if len(_RECTS) >= 256:
-            _RECTS.clear()
-        _RECTS[level.rows] = rects
-    return rects
-
-
-_SOLID: dict[tuple[str, ...], bytes] = {}
-
-
-def _solid_rows(level: Level) -> bytes:
-    """``level``'s tiles as flat bytes, row 0 (the bottom) first: 1 where
-    :meth:`Level.is_solid`; cached by the level's rows, like :func:`_merged`."""
-    solid = _SOLID.get(level.rows)
-    if solid is None:
+    @classmethod
+    def of(cls, level: Level) -> LevelGeometry:
         solid = bytes(
             1 if level.is_solid(col, row) else 0
             for row in range(level.height)
             for col in range(level.width)
         )
-        if len(_SOLID) >= 256:
-            _SOLID.clear()
-        _SOLID[level.rows] = solid
-    return solid
+        return cls(solid, tuple(merge_rectangles(level)))
 
 
 def merge_rectangles(level: Level) -> list[tuple[int, int, int, int]]:
@@ -161,6 +147,7 @@ class World:
         dt: the fixed physics step (s).
         steps_per_tick: physics steps per control period.
         iterations: solver iterations per step.
+        geometry: ``LevelGeometry.of(level)``, when the caller keeps it (computed otherwise).
     """
 
     def __init__(
@@ -170,9 +157,11 @@ class World:
         dt: float,
         steps_per_tick: int,
         iterations: int = 6,
+        geometry: LevelGeometry | None = None,
     ) -> None:
         self.level = level
-        self._solid = _solid_rows(level)  # is_solid(col, row) = _solid[row * width + col]
+        geometry = geometry or LevelGeometry.of(level)
+        self._solid = geometry.solid  # is_solid(col, row) = _solid[row * width + col]
         self.p = params
         self.dt = dt
         self.steps_per_tick = steps_per_tick
@@ -190,7 +179,7 @@ class World:
 
         static = space.static_body
         shapes = []
-        for x0, y0, x1, y1 in _merged(level):
+        for x0, y0, x1, y1 in geometry.rects:
             box = pymunk.Poly(static, [(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
             if FAST:  # pymunk's friction setter is this C call
                 _SET_FRICTION(box._shape, 0.0)
@@ -306,6 +295,13 @@ class World:
         self._spare[enemy.uid] = enemy
 
     # -- the control period -----------------------------------------------------------
+
+    def velocity_x(self) -> float:
+        """The player's horizontal speed now (tiles/s), bit-identical to
+        ``player.velocity.x``."""
+        if FAST:
+            return _GET_VELOCITY(self._pptr).x
+        return self.player.velocity.x  # the plain pymunk path
 
     def can_shoot(self) -> bool:
         return self.time >= self.shoot_ready_at and len(self.fireballs) < self.p.max_fireballs

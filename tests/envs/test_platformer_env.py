@@ -212,3 +212,33 @@ def test_the_example_tree_parses_and_completes_a_training_level():
     tree = parse(EXAMPLE.read_text(), env.vocabulary(), source=str(EXAMPLE))
     results = [run_episode(env, tree, s) for s in env.seeds("train", 5)]
     assert max(r.metrics["completed"] for r in results) == 1.0
+
+
+def test_a_greedy_runs_levels_are_generated_once_each(monkeypatch):
+    # train levels of 6 climbs, 50 held-out and 200 validation levels, played in turn again
+    # and again: a cache of 256 levels generated most of them anew on every pass
+    from evobt.envs.platformer import env as platformer_env
+
+    made = []
+    real = platformer_env.generate_level
+
+    def counting(seed, *args):
+        made.append(seed)
+        return real(seed, *args)
+
+    monkeypatch.setattr(platformer_env, "generate_level", counting)
+    env = PlatformerEnv(level_length=30)
+    seeds = env.seeds("train", 120) + env.seeds("test", 50) + env.seeds("validation", 200)
+    for _ in range(2):
+        for s in seeds:
+            env.reset(seed=s)
+    assert sorted(made) == sorted({0, *seeds})
+
+
+def test_the_players_speed_is_read_bit_identical_to_pymunks_velocity():
+    env = PlatformerEnv()
+    env.reset(seed=4)
+    w = env.world
+    for move in (3.0, 3.0, 9.0, -2.0, 0.0):
+        w.tick(move, True, False)
+        assert w.velocity_x() == w.player.velocity.x

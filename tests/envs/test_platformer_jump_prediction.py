@@ -109,7 +109,14 @@ def reference_prediction(self) -> bool:
     return True
 
 
-def random_state(rng: random.Random, env: PlatformerEnv) -> SimpleNamespace:
+class FakeWorld(SimpleNamespace):
+    """The parts of a World the prediction reads, set by hand."""
+
+    def velocity_x(self) -> float:
+        return self.player.velocity.x
+
+
+def random_state(rng: random.Random, env: PlatformerEnv) -> FakeWorld:
     """A state of ``env``'s world with the player put somewhere on or above the map, at a
     random speed, and enemies walking around it."""
     w = env.world
@@ -128,7 +135,7 @@ def random_state(rng: random.Random, env: PlatformerEnv) -> SimpleNamespace:
         )
         for _ in range(rng.choice((0, 1, 2, 4)))
     ]
-    return SimpleNamespace(
+    return FakeWorld(
         px=px,
         py=py,
         player=SimpleNamespace(velocity=SimpleNamespace(x=rng.uniform(-3, 11))),
@@ -167,7 +174,7 @@ def test_an_enemy_walking_into_the_landing_is_seen_to_the_same_last_step(speed):
     real = senses.world
     turns = []
     for k in range(600):
-        state = SimpleNamespace(
+        state = FakeWorld(
             px=real.px,
             py=real.py,
             player=SimpleNamespace(velocity=SimpleNamespace(x=real.p.walk_speed)),
@@ -198,7 +205,7 @@ def ask(senses, state) -> bool:
 def copy_state(state, part=None, value=None, k=0):
     """``state`` with one input set to ``value``: px, py, vx, or enemy ``k``'s x, y or
     direction."""
-    s = SimpleNamespace(**vars(state))
+    s = FakeWorld(**vars(state))
     s.enemies = [SimpleNamespace(**vars(e)) for e in state.enemies]
     s.player = SimpleNamespace(velocity=SimpleNamespace(x=state.player.velocity.x))
     if part in ("px", "py"):
