@@ -29,13 +29,15 @@ from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from numbers import Integral
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 from evobt.bt.planning import ActionTemplate
 from evobt.bt.status import Status
 from evobt.bt.vocabulary import Vocabulary
-from evobt.envs.stepping import Stepper
+
+if TYPE_CHECKING:
+    from evobt.envs.stepping import Stepper
 
 LeafFn = Callable[[], "Status | bool"]
 
@@ -196,8 +198,9 @@ class BTEnv(ABC):
 
     def physics_stepper(self) -> Stepper | None:
         """The :class:`~evobt.envs.stepping.Stepper` of the current episode's physics (after
-        :meth:`reset`), whose ``c_step`` benchmarks time inside episodes; None when the env
-        has no pymunk physics."""
+        :meth:`reset`), or any object whose ``c_step(handle, dt)`` attribute is called once per
+        physics step: benchmarks replace it to time each step inside episodes. None when the
+        env has no physics to time."""
         return None
 
     def bare_physics(self, seed: int) -> Callable[[int], None] | None:

@@ -60,7 +60,7 @@ class Stepper:
         if space._bodies_to_check:
             _check_new_bodies(space)
         if space._add_later or space._remove_later or space._post_step_callbacks:
-            raise RuntimeError(_QUEUED)
+            raise RuntimeError(_QUEUED_BEFORE)
         space._locked = True  # an add or remove in a callback is queued, as Space.step does
         try:
             for _ in range(n):
@@ -74,6 +74,11 @@ class Stepper:
             raise RuntimeError(_QUEUED)
 
 
+_QUEUED_BEFORE = (
+    "pymunk work is queued before the physics steps (an add or remove made while the space "
+    "was locked, or a post-step callback): evobt.envs.stepping.Stepper does not run queued "
+    "work; step with pymunk's Space.step"
+)
 _QUEUED = (
     "a collision callback added or removed an object, or registered a post-step callback, "
     "during the physics steps: evobt.envs.stepping.Stepper does not run queued work; do it "

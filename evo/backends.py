@@ -111,7 +111,8 @@ def process_pool(workers: int, start_method: str = "spawn") -> ProcessPoolExecut
 
 def stop_pool(pool: ProcessPoolExecutor) -> None:
     """End ``pool`` now: queued work is cancelled and running workers are terminated (after
-    an interrupt, a signal or a failure; the work in flight is lost, the checkpoint is not)."""
+    an interrupt, a signal or a failure; the work in flight is lost, the checkpoint is not).
+    Returns when the workers and the pool's manager thread have ended (at most about 10 s)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
     manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)

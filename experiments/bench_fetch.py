@@ -1,5 +1,5 @@
 """Benchmark the fetch env: episodes/s and physics steps/s per core under BT control, against
-bare physics (``space.step`` only) of the same scenes in the same run.
+bare physics (Chipmunk's C steps only) of the same scenes in the same run.
 
 Run: ``python experiments/bench_fetch.py [--quick] [--scenario basic] [--table]``. The code
 lives in :mod:`evobt.evo.bench` (``bench_fetch``, ``fetch_scenario_table``); ``evobt

@@ -1,5 +1,6 @@
 """Benchmark of the platformer: physics steps per second per core under BT control and bare
-``space.step`` on the same levels, in the same run, plus the reset (rebuild) time.
+physics steps (Chipmunk's C step) on the same levels, in the same run, plus the reset
+(rebuild) time.
 
     python experiments/bench_platformer.py [--quick] [--profile] [--json]
 
@@ -46,7 +47,7 @@ def main() -> None:
         f"  under BT control: {result['bt_steps_per_s']:10.0f} physics steps/s "
         f"({result['bt_ticks_per_s']:.0f} ticks/s)"
     )
-    print(f"  bare space.step:  {result['bare_steps_per_s']:10.0f} physics steps/s")
+    print(f"  bare C steps:     {result['bare_steps_per_s']:10.0f} physics steps/s")
     print(f"  overhead ratio (bare / BT): {result['overhead_ratio']:.2f}")
     print(
         f"  reset (rebuild the world): {result['reset_ms']:.3f} ms; "

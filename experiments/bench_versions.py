@@ -4,14 +4,15 @@
 
 Each revision (any git revision; NEW_REV defaults to the working tree) is exported to a
 temporary folder and imported from there as ``evobt`` in its own worker process; the workers
-alternate, old then new, ``--rounds`` times, so a change of the machine's load hits both
-alike. A worker plays fixed episodes (the bench's mid-size platformer tree on ``--levels``
-training levels; the lecture's fetch tree on as many basic seeds), each ``--repeats`` times,
-and reports each episode's minimum wall time (reset included): a time slice lost to another
-process lands in one repetition, not in the minimum. Printed: per version the median over
-rounds of milliseconds per episode and episodes per second per core, and new / old.
-The episodes' metrics must be the same in both versions (a speed change that changes a
-result is a bug); the script says so when they are not.
+alternate (old then new, then new then old) ``--rounds`` times, so a change of the machine's
+load hits both alike. A worker plays fixed episodes (the bench's mid-size platformer tree on
+``--levels`` training levels; the lecture's fetch tree on as many basic seeds), each
+``--repeats`` times, and reports each episode's minimum wall time (reset included): a time
+slice lost to another process lands in one repetition, not in the minimum. Printed: per version
+the median over rounds of milliseconds per episode and episodes per second per core, and new /
+old.
+The episodes' metrics must be the same in both versions (a speed change that changes a result
+is a bug); the script says so when they are not.
 """
 
 from __future__ import annotations
@@ -59,6 +60,14 @@ for name, env, text in (
             best = min(best, time.perf_counter() - t0)
         total += best
     out[name] = {"ms_per_episode": total / len(seeds) * 1e3, "metrics": repr(metrics)}
+# an editable install serves any module the exported tree lacks from its own checkout
+stray = sorted(
+    m.__file__ for n, m in list(sys.modules.items())
+    if n.startswith("evobt.") and getattr(m, "__file__", None)
+    and not m.__file__.startswith(sys.argv[3])
+)
+if stray:
+    sys.exit(f"imported evobt modules from outside {sys.argv[3]}: {stray}")
 print(json.dumps(out))
 """
 
@@ -82,16 +91,18 @@ def export(rev: str | None, into: Path) -> Path:
     return into
 
 
-def run_worker(path: Path, levels: int, repeats: int) -> dict:
+def run_worker(path: Path, levels: int, repeats: int) -> dict[str, dict[str, object]]:
+    """One worker's result: per env, ``ms_per_episode`` and the episodes' ``metrics``."""
     env = {"PYTHONPATH": str(path), "PATH": "/usr/bin:/bin"}
     done = subprocess.run(
         [sys.executable, "-c", WORKER, str(levels), str(repeats), str(path)],
-        check=True,
         capture_output=True,
         text=True,
         env=env,
         cwd=path,
     )
+    if done.returncode != 0:
+        raise SystemExit(f"the worker for {path} failed:\n{done.stderr.strip()}")
     return json.loads(done.stdout)
 
 
@@ -110,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
         }
         runs: dict[str, list[dict]] = {"old": [], "new": []}
         for r in range(args.rounds):
-            for which in ("old", "new"):
+            for which in ("old", "new") if r % 2 == 0 else ("new", "old"):
                 runs[which].append(run_worker(paths[which], args.levels, args.repeats))
             print(f"round {r + 1}/{args.rounds} done", file=sys.stderr)
     label = {"old": args.old, "new": args.new or "working tree"}
@@ -123,7 +134,9 @@ def main(argv: list[str] | None = None) -> int:
                 f"{1e3 / med[w]:.0f} episodes/s per core (median of {args.rounds} rounds)"
             )
         print(f"{env:10s} new / old: {med['new'] / med['old']:.3f} of the time per episode")
-        if runs["old"][0][env]["metrics"] != runs["new"][0][env]["metrics"]:
+        if {x[env]["metrics"] for x in runs["old"] + runs["new"]} != {
+            runs["old"][0][env]["metrics"]
+        }:
             same = False
             print(f"{env:10s} the episodes' metrics differ between the versions")
     if same:

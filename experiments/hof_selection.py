@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import functools
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -33,13 +34,18 @@ def score(job: tuple[str, str, int, int, int]) -> tuple[float, float]:
     on held-out levels ``skip + 1`` .. ``episodes``) of tree ``text`` in run ``run_dir``'s
     environment."""
     run_dir, text, validation, skip, episodes = job
-    env = load_target(run_dir).env
+    env = _env(run_dir)
     tree = parse(text, env.vocabulary())
     seeds = env.seeds("validation", validation)
     fitness = sum(run_episode(env, tree, s).fitness for s in seeds) / len(seeds)
     held = env.seeds("test", episodes)[skip:]
     wins = sum(env.success(run_episode(env, tree, s).metrics) >= 0.5 for s in held)
     return fitness, wins / len(held)
+
+
+@functools.lru_cache(maxsize=4)
+def _env(run_dir: str):  # one env per run and worker: its levels are generated once
+    return load_target(run_dir).env
 
 
 def hall_of_fame(run_dir: Path) -> list[str]:
@@ -55,6 +61,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=500, help="held-out levels in all")
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args(argv)
+    if args.validation < 1 or not 0 <= args.skip < args.episodes:
+        ap.error(
+            f"need --validation >= 1 (got {args.validation}) and 0 <= --skip < --episodes "
+            f"(got {args.skip} and {args.episodes})"
+        )
     if not (args.study / "runs.csv").is_file():
         print(f"{args.study}: no runs.csv (not a study folder)", file=sys.stderr)
         return 2
@@ -73,6 +84,12 @@ def main(argv: list[str] | None = None) -> int:
     for d, _best, hof in runs:
         champion = next(scores)
         others = [next(scores) for _ in hof]
+        if not others:
+            print(
+                f"{d.name}: champion validation {champion[0]:.0f}, {held} "
+                f"{champion[1]:.3f} | empty hall of fame"
+            )
+            continue
         pick = max(others, key=lambda s: s[0])
         print(
             f"{d.name}: champion validation {champion[0]:.0f}, {held} {champion[1]:.3f} | "

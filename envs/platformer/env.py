@@ -173,11 +173,16 @@ class PlatformerEnv(BTEnv):
     def _level_entry(self, seed: int) -> tuple[Level, TileGrid, LevelGeometry]:
         got = self._levels.get(seed)
         if got is None:
-            if self.fixed_level is not None:
-                level = self.fixed_level
+            if self.fixed_level is not None:  # one level: one grid and geometry for every seed
+                first = next(iter(self._levels.values()), None)
+                got = first or (
+                    self.fixed_level,
+                    TileGrid(self.fixed_level, self._pad),
+                    LevelGeometry.of(self.fixed_level),
+                )
             else:
                 level = generate_level(seed, self.difficulty, self.level_length, self.params)
-            got = (level, TileGrid(level, self._pad), LevelGeometry.of(level))
+                got = (level, TileGrid(level, self._pad), LevelGeometry.of(level))
             if len(self._levels) >= _LEVEL_CACHE_SIZE:
                 self._levels.pop(next(iter(self._levels)))
             self._levels[seed] = got

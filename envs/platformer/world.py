@@ -6,7 +6,8 @@ Design choices (they matter for speed and exactness):
 * The solver mode is set to ``pymunk.SolverMode.BASELINE`` explicitly and the step is fixed.
 * Nothing in Python runs per physics step in the common case: controls are applied once per
   control period as bounded velocity *impulses* (never by overwriting the velocity every
-  step, which tunnels through walls), then ``space.step`` runs ``steps_per_tick`` times.
+  step, which tunnels through walls), then the physics steps ``steps_per_tick`` times
+  (Chipmunk's C step, :class:`~evobt.envs.stepping.Stepper`).
   Python callbacks fire only when a player/enemy contact *begins* (a stomp or a death).
 * Every shape is frictionless; walking speeds come from the impulses, so the player never
   sticks to walls in the air and enemies keep their speed.
@@ -97,6 +98,7 @@ class LevelGeometry:
 
     @classmethod
     def of(cls, level: Level) -> LevelGeometry:
+        """The geometry of ``level``'s tiles."""
         solid = bytes(
             1 if level.is_solid(col, row) else 0
             for row in range(level.height)
@@ -160,7 +162,13 @@ class World:
         geometry: LevelGeometry | None = None,
     ) -> None:
         self.level = level
-        geometry = geometry or LevelGeometry.of(level)
+        if geometry is None:
+            geometry = LevelGeometry.of(level)
+        elif len(geometry.solid) != level.width * level.height:
+            raise ValueError(
+                f"geometry of {len(geometry.solid)} tiles given for a level of "
+                f"{level.width} x {level.height}: pass LevelGeometry.of(level)"
+            )
         self._solid = geometry.solid  # is_solid(col, row) = _solid[row * width + col]
         self.p = params
         self.dt = dt

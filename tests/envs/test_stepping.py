@@ -16,23 +16,36 @@ from evobt.envs.stepping import Stepper
 from evobt.evo.bench.physics import PLATFORMER_MID_TREE
 
 
-def _episodes() -> list[dict[str, float]]:
-    out = []
+def _bodies(env, _runner, out: list) -> None:
+    """Every body's position and velocity after a tick's physics."""
+    space = env.physics_stepper().space
+    out.append(tuple((*b.position, *b.velocity) for b in space.bodies))
+
+
+def _episodes() -> list:
+    """Metrics and the bodies' states after every tick, of episodes in both envs."""
+    out: list = []
     for difficulty in (2, 6):  # 6: more and faster enemies, stomps and fireball kills
         env = PlatformerEnv(difficulty=difficulty)
         tree = parse(PLATFORMER_MID_TREE, env.vocabulary())
-        out += [run_episode(env, tree, s).metrics for s in (0, 1, 5, 9)]
+        for s in (0, 1, 5, 9):
+            r = run_episode(env, tree, s, on_tick=lambda e, r: _bodies(e, r, out))
+            out.append(r.metrics)
     for scenario in ("basic", "disturbances", "multi"):  # grasps add and remove joints
         env = FetchEnv(scenario=scenario)
         tree = parse(LECTURE_TREE, env.vocabulary())
-        out += [run_episode(env, tree, s).metrics for s in (0, 3)]
+        for s in (0, 3):
+            r = run_episode(env, tree, s, on_tick=lambda e, r: _bodies(e, r, out))
+            out.append(r.metrics)
     return out
 
 
 def test_episodes_are_the_same_as_through_pymunks_space_step(monkeypatch):
     assert stepping._C_STEP is not None
     fast = _episodes()
-    assert sum(m.get("kills", 0.0) for m in fast) > 0  # the enemy paths ran
+    metrics = [m for m in fast if isinstance(m, dict)]
+    assert sum(m.get("kills", 0.0) for m in metrics) > 0  # the enemy paths ran
+    assert len(fast) > 10 * len(metrics)
     monkeypatch.setattr(stepping, "_C_STEP", None)
     assert Stepper(pymunk.Space(), 0.1)._raw is False
     assert _episodes() == fast
@@ -80,3 +93,16 @@ def test_new_bodies_are_checked_once_and_removed_shapes_released_after_the_steps
     stepper.run(2)
     assert not space._removed_shapes
     assert not space._locked
+
+
+@pytest.mark.parametrize("make", [PlatformerEnv, FetchEnv])
+def test_the_bench_times_every_physics_step_of_an_episode(make):
+    from evobt.evo.bench.physics import episode_physics_seconds
+
+    env = make()
+    text = PLATFORMER_MID_TREE if make is PlatformerEnv else LECTURE_TREE
+    tree = parse(text, env.vocabulary())
+    seed = env.seeds("train", 1)[0]
+    seconds, steps = episode_physics_seconds(env, tree, seed)
+    assert steps == run_episode(env, tree, seed).metrics["physics_steps"] > 0
+    assert seconds > 0.0
