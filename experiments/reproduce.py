@@ -224,6 +224,15 @@ REFERENCES: dict[str, Reference] = {
         "about 20 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_scouts12_ablation": _platformer_default(
+        "the platformer default's ablation: a 12th step (3 refinement steps after the scouts "
+        "instead of 2), 10 seeds",
+        "platformer_scouts12_ablation",
+        10,
+        ("generations=12", "name=platformer_scouts12"),
+        "about 40 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_scout_steps4_ablation": _platformer_default(
         "the platformer default's ablation: scouting climbs of 4 steps (learner.scout_steps "
         "= 4), 12 steps, 5 seeds",

@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <enemy_in_cell_7/>
+        <run_right/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <on_ground/>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Inverter>
+          <jump_lands_safe/>
+        </Inverter>
+        <obstacle_in_cell_7/>
+        <move_right/>
+      </ReactiveSequence>
+      <ReactiveFallback>
+        <ReactiveSequence>
+          <path_clear/>
+          <move_right/>
+        </ReactiveSequence>
+        <ReactiveSequence>
+          <obstacle_in_cell_7/>
+          <shoot/>
+        </ReactiveSequence>
+        <jump_right/>
+      </ReactiveFallback>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Condition ID="enemy_in_cell_7"/>
+    <Condition ID="jump_lands_safe"/>
+    <Action ID="jump_right"/>
+    <Action ID="move_right"/>
+    <Condition ID="obstacle_in_cell_7"/>
+    <Condition ID="on_ground"/>
+    <Condition ID="path_clear"/>
+    <Action ID="run_right"/>
+    <Action ID="shoot"/>
+  </TreeNodesModel>
+</root>
