@@ -265,6 +265,7 @@ class Senses:
         #    those of the step before has that step's answer (the map does not change): the
         #    last cells tested and their answer are kept, the tests run only on new cells
         floor = math.floor
+        skin, fall_limit = SKIN, FALL_LIMIT  # locals: read on every step
         path = []
         append = path.append
         steps = round(MAX_FLIGHT / dt)
@@ -280,8 +281,8 @@ class Senses:
             nx = x + vx * dt
             if vx > 0.0:
                 c = floor(nx + hw)
-                r0 = floor(y - hh + SKIN)
-                r1 = floor(y + hh - SKIN)
+                r0 = floor(y - hh + skin)
+                r1 = floor(y + hh - skin)
                 if c != wall_c or r0 != wall_r0 or r1 != wall_r1:
                     wall_c, wall_r0, wall_r1 = c, r0, r1
                     wall_hit = False
@@ -297,8 +298,8 @@ class Senses:
             ny = y + vy * dt
             if vy < 0.0:
                 r = floor(ny - hh)
-                c0 = floor(x - hw + SKIN)
-                c1 = floor(x + hw - SKIN)
+                c0 = floor(x - hw + skin)
+                c1 = floor(x + hw - skin)
                 if r != land_r or c0 != land_c0 or c1 != land_c1:
                     land_r, land_c0, land_c1 = r, c0, c1
                     r = row_lo if r < row_lo else (row_hi if r > row_hi else r)
@@ -312,21 +313,22 @@ class Senses:
                         append((x, y, 0.0))
                         break
             y = ny
-            if y < FALL_LIMIT:
+            if y < fall_limit:
                 return False
             append((x, y, vy))
-        if landed_at >= 0:  # on the ground: walking on at the landing speed
-            for _ in range(min(round(LANDING_MARGIN / dt), steps - 1 - landed_at)):
-                x += vx * dt
-                append((x, y, 0.0))
         # 2. each enemy that can come near the path walks on; meeting it other than from
         #    above (a stomp) is unsafe
         if not w.enemies:
             return True
+        if landed_at >= 0:  # on the ground: walking on at the landing speed
+            for _ in range(min(round(LANDING_MARGIN / dt), steps - 1 - landed_at)):
+                x += vx * dt
+                append((x, y, 0.0))
         reach_x, reach_y = hw + 0.5 * p.enemy_size, hh + 0.5 * p.enemy_size
         span = len(path) * dt
-        x_lo = min(q[0] for q in path) - reach_x
-        x_hi = max(q[0] for q in path) + reach_x
+        xs = [q[0] for q in path]
+        x_lo = min(xs) - reach_x
+        x_hi = max(xs) + reach_x
         for e in w.enemies:
             ex0, ey, ev = e.x, e.y, e.speed * e.direction
             if max(ex0, ex0 + ev * span) < x_lo or min(ex0, ex0 + ev * span) > x_hi:
