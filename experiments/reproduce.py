@@ -233,6 +233,15 @@ REFERENCES: dict[str, Reference] = {
         "about 40 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_screen6_ablation": _platformer_default(
+        "the platformer default's ablation: neighbours screened on their tree's 6 worst "
+        "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
+        "platformer_screen6_ablation",
+        5,
+        ("learner.screen_episodes=6", "name=platformer_screen6"),
+        "about 40 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_scout_steps4_ablation": _platformer_default(
         "the platformer default's ablation: scouting climbs of 4 steps (learner.scout_steps "
         "= 4), 12 steps, 5 seeds",

@@ -1,0 +1,41 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <pit_ahead/>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Inverter>
+          <jump_lands_safe/>
+        </Inverter>
+        <Inverter>
+          <enemy_ahead/>
+        </Inverter>
+        <move_right/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <on_ground/>
+        <shoot/>
+      </ReactiveSequence>
+      <ReactiveFallback>
+        <ReactiveSequence>
+          <path_clear/>
+          <move_right/>
+        </ReactiveSequence>
+        <jump_right/>
+      </ReactiveFallback>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Condition ID="enemy_ahead"/>
+    <Condition ID="jump_lands_safe"/>
+    <Action ID="jump_right"/>
+    <Action ID="move_right"/>
+    <Condition ID="on_ground"/>
+    <Condition ID="path_clear"/>
+    <Condition ID="pit_ahead"/>
+    <Action ID="shoot"/>
+  </TreeNodesModel>
+</root>
