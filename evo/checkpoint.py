@@ -97,6 +97,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "beam_on"), "training"),
     (("learner", "scouts"), 0),
     (("learner", "scout_steps"), 3),
+    (("learner", "refine_scope"), "all"),
 )
 
 

@@ -122,6 +122,14 @@ SCHEMA: dict[str, Any] = {
             False,
             "true or false (greedy: also split a rule in two, 'a only when lit, else b')",
         ),
+        "refine_scope": Key(
+            str,
+            "all",
+            "'all' or 'best_after_scouts' (greedy, with refine: the rule splits are offered "
+            "for every beam tree in every climb, or only for the beam's best tree in the climbs "
+            "after the scouts)",
+            choices=("all", "best_after_scouts"),
+        ),
         "reorder": Key(
             bool,
             False,
@@ -467,6 +475,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
         raise ConfigError(
             f"{source}: learner.restart_from = 'champion' needs learner.restart_levels = true "
             "(on the same levels the champion would climb the same way again)"
+        )
+    if greedy and learner["refine_scope"] != "all" and not learner["refine"]:
+        raise ConfigError(
+            f"{source}: learner.refine_scope = {learner['refine_scope']!r} needs "
+            "learner.refine = true (it says where the rule splits are offered)"
         )
     if greedy and learner["beam_on"] == "validation" and not ev["validation_episodes"]:
         raise ConfigError(

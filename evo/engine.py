@@ -496,13 +496,17 @@ class Evolution:
         # the neighbours' flat form: genomes nest Fallbacks of more than four children
         seen = {to_text(join(*split(to_tree(p)))) for p in beam}
         candidates, parents = [], []
+        after_scouts = self._climb() >= lc.scouts
         for k, p in enumerate(beam):
+            refine = lc.refine and (
+                lc.refine_scope == "all" or (k == 0 and after_scouts)
+            )  # "best_after_scouts": the beam's best tree, once the scouting climbs are over
             for tree in neighbours(
                 to_tree(p),
                 self.vocabulary,
                 max_rules=lc.max_rules,
                 last_rule=lc.last_rule,
-                refine=lc.refine,
+                refine=refine,
                 reorder=lc.reorder,
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,

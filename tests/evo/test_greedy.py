@@ -377,6 +377,7 @@ LATER_LEARNER_KEYS = [
     ("learner", "beam_on"),
     ("learner", "scouts"),
     ("learner", "scout_steps"),
+    ("learner", "refine_scope"),
 ]
 
 
@@ -972,5 +973,83 @@ def test_a_run_with_scouts_resumes_like_left_alone(tmp_path):
     ids=["without_restarts", "without_restart_levels", "negative", "no_steps"],
 )
 def test_bad_scouts_name_the_key_and_what_they_need(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**over)
+
+
+# -- refine_scope: the rule splits only for the beam's best tree, after the scouts ----------
+
+
+def spy_refine(evo):
+    """Per greedy step of ``evo``: (the climb under way, for each beam tree whether its
+    neighbours included the rule splits)."""
+    import evobt.evo.engine as engine_module
+
+    calls: list[tuple[int, list[bool]]] = []
+    real = engine_module.neighbours
+    step = evo._greedy_candidates
+
+    def spy_step(beam):
+        calls.append((evo._climb(), []))
+        return step(beam)
+
+    def spy_neighbours(tree, vocabulary, **kw):
+        calls[-1][1].append(kw["refine"])
+        return real(tree, vocabulary, **kw)
+
+    evo._greedy_candidates = spy_step
+    return calls, spy_neighbours
+
+
+def test_best_after_scouts_offers_the_rule_splits_only_for_the_beams_best_after_the_scouts(
+    monkeypatch,
+):
+    import evobt.evo.engine as engine_module
+
+    over = scouting(learner__refine=True, learner__refine_scope="best_after_scouts")
+    evo = Evolution(toy_config(**over), None, progress=False)
+    calls, spy = spy_refine(evo)
+    monkeypatch.setattr(engine_module, "neighbours", spy)
+    evo.run(6)
+    scouting_steps = [flags for climb, flags in calls if climb < 2]
+    later = [flags for climb, flags in calls if climb >= 2]
+    assert scouting_steps and later
+    assert all(not any(flags) for flags in scouting_steps)
+    assert all(flags[0] and not any(flags[1:]) for flags in later)
+    assert any(len(flags) > 1 for flags in later)  # a beam of more than one tree was seen
+
+
+def test_refine_scope_all_offers_the_rule_splits_for_every_beam_tree_in_every_climb(
+    monkeypatch,
+):
+    import evobt.evo.engine as engine_module
+
+    evo = Evolution(toy_config(**scouting(learner__refine=True)), None, progress=False)
+    calls, spy = spy_refine(evo)
+    monkeypatch.setattr(engine_module, "neighbours", spy)
+    evo.run(4)
+    assert calls and all(all(flags) for _climb, flags in calls)
+
+
+def test_a_run_with_refine_after_the_scouts_resumes_like_left_alone(tmp_path):
+    over = scouting(learner__refine=True, learner__refine_scope="best_after_scouts")
+    assert_resumes_like_left_alone(tmp_path, over, climbs=3)
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        (
+            scouting(learner__refine_scope="best_after_scouts"),
+            "learner.refine_scope = 'best_after_scouts' needs learner.refine = true",
+        ),
+        (
+            scouting(learner__refine=True, learner__refine_scope="scouts"),
+            r"learner.refine_scope.*'all' or 'best_after_scouts'",
+        ),
+    ],
+    ids=["without_refine", "unknown"],
+)
+def test_bad_refine_scope_names_the_key_and_what_it_needs(over, message):
     with pytest.raises(ConfigError, match=message):
         toy_config(**over)
