@@ -98,6 +98,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "scouts"), 0),
     (("learner", "scout_steps"), 3),
     (("learner", "refine_scope"), "all"),
+    (("learner", "climb_episodes"), 0),
 )
 
 

@@ -198,6 +198,14 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=1000,
         ),
+        "climb_episodes": Key(
+            int,
+            0,
+            "an integer from 0 to 10000 (greedy, with scouts: training episodes of each climb "
+            "after the scouts, a block of that size; 0: evaluation.train_episodes)",
+            minimum=0,
+            maximum=10_000,
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -501,6 +509,21 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.scouts = {learner['scouts']} needs learner.restarts = true and "
             "learner.restart_levels = true (each scouting climb trains on levels of its own), "
             "or learner.scouts = 0"
+        )
+    if greedy and learner["climb_episodes"] and not learner["scouts"]:
+        raise ConfigError(
+            f"{source}: learner.climb_episodes = {learner['climb_episodes']} needs "
+            "learner.scouts > 0 (it sizes the training levels of the climbs after the scouts), "
+            "or learner.climb_episodes = 0"
+        )
+    if (
+        greedy
+        and learner["climb_episodes"]
+        and learner["screen_episodes"] >= learner["climb_episodes"]
+    ):
+        raise ConfigError(
+            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
+            f"than learner.climb_episodes = {learner['climb_episodes']} (or climb_episodes = 0)"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

@@ -273,15 +273,21 @@ class Evolution:
         ``seed_policy = "fixed"``, new ones with ``"rotate"``, and with ``"by_seed"`` the same
         every generation, a block of its own for each run seed (modulo the env's seed range).
         With ``learner.restart_levels`` each greedy climb (``climb``, default: the one under
-        way) has a block of its own, 1000 blocks after the last climb's."""
+        way) has a block of its own, 1000 blocks after the last climb's; with
+        ``learner.climb_episodes`` the climbs after the scouts have blocks of that size."""
         k = self.conf.evaluation.train_episodes
         policy = self.conf.evaluation.seed_policy
         if policy == "fixed":
             return self.env.seeds("train", k)
+        lc = self.conf.learner
+        c = 0
+        if policy == "by_seed" and lc.restart_levels:
+            c = self._climb() if climb is None else climb
+            if lc.climb_episodes and c >= lc.scouts:
+                k = lc.climb_episodes
         blocks = max(1, self.env.seed_range // k)
         block = generation if policy == "rotate" else self.conf.seed % blocks
-        if policy == "by_seed" and self.conf.learner.restart_levels:
-            c = self._climb() if climb is None else climb
+        if policy == "by_seed" and lc.restart_levels:
             block = (self.conf.seed + 1000 * c) % blocks
         return self.env.seeds("train", k * (block + 1))[k * block :]
 
@@ -428,7 +434,8 @@ class Evolution:
             else:
                 nxt = self._breed_first(restart=True)
             e3, h3 = self._evaluate(nxt, g, climb=climb + 1)
-            evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * len(seeds)
+            new_levels = len(self.train_seeds(g, climb + 1))
+            evals, hits, episodes = evals + e3, hits + h3, episodes + e3 * new_levels
             climb += 1
         self.population = nxt
         self._climb_now = climb

@@ -378,6 +378,7 @@ LATER_LEARNER_KEYS = [
     ("learner", "scouts"),
     ("learner", "scout_steps"),
     ("learner", "refine_scope"),
+    ("learner", "climb_episodes"),
 ]
 
 
@@ -1051,5 +1052,73 @@ def test_a_run_with_refine_after_the_scouts_resumes_like_left_alone(tmp_path):
     ids=["without_refine", "unknown"],
 )
 def test_bad_refine_scope_names_the_key_and_what_it_needs(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**over)
+
+
+# -- climb_episodes: the climbs after the scouts train on more levels ------------------------
+
+
+def test_the_climbs_after_the_scouts_train_on_climb_episodes_levels_of_their_own():
+    evo = Evolution(toy_config(**scouting(learner__climb_episodes=5)), None, progress=False)
+    evo.run(6)
+    climbs = sorted({r["climb"] for r in evo.logbook})
+    assert climbs[-1] >= 2  # the scouts (climbs 0 and 1) and at least one after them
+    sizes = {c: len(evo.train_seeds(0, c)) for c in climbs}
+    train = evo.conf.evaluation.train_episodes
+    assert sizes == {c: (train if c < 2 else 5) for c in climbs}
+    levels = [set(evo.train_seeds(0, c)) for c in climbs]
+    assert all(not (a & b) for i, a in enumerate(levels) for b in levels[i + 1 :])
+    held_out = set(evo.env.seeds("test", 500)) | set(evo.validation_seeds)
+    assert not any(lv & held_out for lv in levels)
+    last = evo.population[0]
+    assert len(last.cases) == 5  # scored on the climb's 5 levels
+
+
+@pytest.mark.parametrize("climb_episodes", [0, 5])
+def test_every_episode_of_a_run_with_scouts_is_logged_as_played(monkeypatch, climb_episodes):
+    import evobt.evo.engine as engine_module
+
+    played = []
+    real = engine_module.evaluate_trees
+
+    def counting(trees, seeds, *args, **kw):
+        results, evals, hits = real(trees, seeds, *args, **kw)
+        if list(seeds) != evo.test_seeds:  # the held-out column is reporting, not budget
+            played.append(evals * len(seeds))
+        return results, evals, hits
+
+    monkeypatch.setattr(engine_module, "evaluate_trees", counting)
+    over = scouting(learner__climb_episodes=climb_episodes)
+    evo = Evolution(toy_config(**over), None, progress=False)
+    evo.run(6)
+    assert len({r["climb"] for r in evo.logbook}) >= 3
+    assert sum(r["episodes"] for r in evo.logbook) == sum(played)
+
+
+def test_a_run_with_climb_episodes_resumes_like_left_alone(tmp_path):
+    assert_resumes_like_left_alone(tmp_path, scouting(learner__climb_episodes=5), climbs=3)
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        (
+            restart_levels(learner__climb_episodes=10),
+            "learner.climb_episodes = 10 needs learner.scouts > 0",
+        ),
+        (
+            scouting(
+                learner__climb_episodes=4,
+                learner__screen_episodes=4,
+                evaluation__train_episodes=6,
+            ),
+            "learner.screen_episodes = 4 must be smaller than learner.climb_episodes = 4",
+        ),
+        (scouting(learner__climb_episodes=-1), r"learner.climb_episodes.*integer from 0"),
+    ],
+    ids=["without_scouts", "screen_not_smaller", "negative"],
+)
+def test_bad_climb_episodes_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
         toy_config(**over)
