@@ -74,6 +74,17 @@ def test_children_that_finished_are_not_ticked_again_while_running(run):
     assert r.tick() is SUCCESS and s.log == ["a", "b"]
 
 
+def test_children_that_failed_or_succeeded_are_not_ticked_again_while_running(run):
+    # a failure within the limit and a later success are both remembered, each in its own
+    # child's slot: neither child is ticked again (nor counted twice) until the node finishes
+    r, s = run("(par 2 a b c)", a=[FAILURE, SUCCESS], b=[RUNNING, SUCCESS], c=RUNNING)
+    assert r.tick() is RUNNING and s.log == ["a", "b", "c"]
+    s.log.clear()
+    assert r.tick() is RUNNING and s.log == ["b", "c"]
+    s.log.clear()
+    assert r.tick() is RUNNING and s.log == ["c"]
+
+
 def test_preempted_parallel_forgets_its_finished_children(run):
     r, s = run("(? c (par 2 a b))", c=[FAILURE, SUCCESS, FAILURE], a=SUCCESS, b=RUNNING)
     assert r.tick() is RUNNING and s.log == ["c", "a", "b"]
