@@ -233,6 +233,15 @@ REFERENCES: dict[str, Reference] = {
         "about 40 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_climb60_ablation": _platformer_default(
+        "the platformer default's ablation: the climbs after the scouts train on 60 levels "
+        "instead of 20 (learner.climb_episodes = 60), 10 seeds",
+        "platformer_climb60_ablation",
+        10,
+        ("learner.climb_episodes=60", "name=platformer_climb60"),
+        "about 45 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
