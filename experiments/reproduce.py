@@ -242,6 +242,21 @@ REFERENCES: dict[str, Reference] = {
         "about 45 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_climb60_refine_ablation": _platformer_default(
+        "the platformer default's ablation: the climbs after the scouts train on 60 levels and "
+        "the beam's best tree is also split (learner.climb_episodes = 60, refine = true, "
+        "refine_scope = 'best_after_scouts'), 10 seeds",
+        "platformer_climb60_refine_ablation",
+        10,
+        (
+            "learner.climb_episodes=60",
+            "learner.refine=true",
+            "learner.refine_scope=best_after_scouts",
+            "name=platformer_climb60_refine",
+        ),
+        "about 50 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
