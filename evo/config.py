@@ -127,7 +127,7 @@ SCHEMA: dict[str, Any] = {
             "all",
             "'all' or 'best_after_scouts' (greedy, with refine: the rule splits are offered "
             "for every beam tree in every climb, or only for the beam's best tree in the climbs "
-            "after the scouts)",
+            "after the scouts; with scouts = 0, in every climb)",
             choices=("all", "best_after_scouts"),
         ),
         "reorder": Key(
@@ -487,7 +487,8 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
     if greedy and learner["refine_scope"] != "all" and not learner["refine"]:
         raise ConfigError(
             f"{source}: learner.refine_scope = {learner['refine_scope']!r} needs "
-            "learner.refine = true (it says where the rule splits are offered)"
+            "learner.refine = true (it says where the rule splits are offered), or "
+            "learner.refine_scope = 'all'"
         )
     if greedy and learner["beam_on"] == "validation" and not ev["validation_episodes"]:
         raise ConfigError(
@@ -523,7 +524,8 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
     ):
         raise ConfigError(
             f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
-            f"than learner.climb_episodes = {learner['climb_episodes']} (or climb_episodes = 0)"
+            f"than learner.climb_episodes = {learner['climb_episodes']} (or learner.climb_episodes "
+            "= 0)"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

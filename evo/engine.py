@@ -283,7 +283,7 @@ class Evolution:
         c = 0
         if policy == "by_seed" and lc.restart_levels:
             c = self._climb() if climb is None else climb
-            if lc.climb_episodes and c >= lc.scouts:
+            if lc.climb_episodes and lc.kind == "greedy" and c >= lc.scouts:
                 k = lc.climb_episodes
         blocks = max(1, self.env.seed_range // k)
         block = generation if policy == "rotate" else self.conf.seed % blocks
