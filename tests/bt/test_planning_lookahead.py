@@ -253,3 +253,79 @@ def test_measured_random_set_has_no_miss_left():
             (1707, 9, 0),
         ][k]
         assert (on["solvable"], on["missed"]) == (off["solvable"], 0)
+
+
+# -- the look-ahead's reachability and its reports (mutation-testing survivors) -------------
+
+#: a domain with dead ends: once `f0` is lost nothing brings it back, and the goal needs it
+DEAD_ENDS = [
+    A("lose_f0", post=("f2",), breaks=("f0",)),
+    A("make_f1", pre=("f0",), post=("f1",)),
+    A("reach_goal", pre=("f1",), post=("goal",)),
+]
+
+
+def _dead_end_model():
+    conds = ["f0", "f1", "f2", "goal"]
+    model = plan_search._Model(DEAD_ENDS, conds, ["goal"])
+    return model, plan_search._initial_states(model.n)
+
+
+def _reachable(model, inits):
+    seen, todo = set(inits), list(inits)
+    while todo:
+        for t in model.successors(todo.pop()):
+            if t not in seen:
+                seen.add(t)
+                todo.append(t)
+    return seen
+
+
+def test_solvable_states_are_exactly_those_with_a_way_to_the_goal():
+    model, inits = _dead_end_model()
+    good = plan_search._solvable(model, inits)
+    reach = _reachable(model, inits)
+
+    def has_way(s):
+        seen, todo = {s}, [s]
+        while todo:
+            u = todo.pop()
+            if u & model.goal == model.goal:
+                return True
+            for t in model.successors(u):
+                if t not in seen:
+                    seen.add(t)
+                    todo.append(t)
+        return False
+
+    assert good == {s for s in reach if has_way(s)}
+    assert good != reach  # the dead ends are left out
+    assert any(s & model.goal != model.goal for s in good)  # and not only goal states kept
+
+
+def test_solvable_gives_up_only_beyond_max_states(monkeypatch):
+    model, every = _dead_end_model()
+    start = [model.mask(["f0"])]  # one start: the search itself finds the other states
+    reach = len(_reachable(model, start))
+    assert reach > 1
+    monkeypatch.setattr(plan_search, "MAX_STATES", reach)
+    assert plan_search._solvable(model, start) is not None
+    monkeypatch.setattr(plan_search, "MAX_STATES", reach - 1)
+    assert plan_search._solvable(model, start) is None
+    # every state a start (all 16 facts' combinations): the bound is on the starts too
+    monkeypatch.setattr(plan_search, "MAX_STATES", len(every))
+    assert plan_search._solvable(model, every) is not None
+    monkeypatch.setattr(plan_search, "MAX_STATES", len(every) - 1)
+    assert plan_search._solvable(model, every) is None
+
+
+def test_improve_reports_no_misses_as_zero_and_a_given_up_search_as_minus_one(monkeypatch):
+    from evobt.bt import planning
+
+    roots, _ = planning._planned(["room_is_not_dark"], LAMPS, 6, None, lookahead=False)
+    domain = planning._domain(LAMPS)
+    got = plan_search.improve(roots, domain.actions, sorted(domain.conditions))
+    assert got[0] is roots and got[1:] == (0, 0)
+    monkeypatch.setattr(plan_search, "MAX_STATES", 2)
+    got = plan_search.improve(roots, domain.actions, sorted(domain.conditions))
+    assert got[0] is roots and got[1:] == (-1, -1)
