@@ -189,9 +189,28 @@ def test_a_memory_sequence_that_is_not_a_repeat_stays_one():
 def test_tree_ids_btcpp_would_refuse_are_refused_at_export():
     # BT.CPP: "The attribute [ID] of tag <BehaviorTree> must not use the name of a registered
     # Node", and IDs are model names (no . : / ...)
-    with pytest.raises(TreeError, match="a leaf has that name"):
+    with pytest.raises(TreeError, match="a leaf has that name") as err:
         to_xml(parse("(-> MainTree b)"))
+    assert err.value.source == "xml export"
+    assert str(err.value).endswith("tree named like a node; pass another tree_id")
     assert '<BehaviorTree ID="Other">' in to_xml(parse("(-> MainTree b)"), tree_id="Other")
     for bad in ("Main.Tree", "Sequence", ""):
         with pytest.raises(TreeError, match="cannot export with tree_id"):
             to_xml(parse("a"), tree_id=bad)
+
+
+@pytest.mark.parametrize("bad", ["xmlTree", "XMLTree", "Xml_1"])
+def test_tree_ids_starting_with_xml_in_any_case_are_refused(bad):
+    # XML reserves names that start with "xml" in any mix of cases
+    with pytest.raises(TreeError) as err:
+        to_xml(parse("a"), tree_id=bad)
+    assert err.value.source == "xml export"
+    assert str(err.value).endswith("(without spaces, . : / and the like)")
+    assert f"tree_id={bad!r}" in str(err.value)
+
+
+def test_a_tree_id_with_forbidden_characters_names_them():
+    with pytest.raises(TreeError, match=r"\(without \. /\)") as err:
+        to_xml(parse("a"), tree_id="a.b/c")
+    assert err.value.source == "xml export"
+    assert to_xml(parse("a"), tree_id="MyTree_x2").count('ID="MyTree_x2"') == 1
