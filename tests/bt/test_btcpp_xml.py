@@ -214,3 +214,37 @@ def test_a_tree_id_with_forbidden_characters_names_them():
         to_xml(parse("a"), tree_id="a.b/c")
     assert err.value.source == "xml export"
     assert to_xml(parse("a"), tree_id="MyTree_x2").count('ID="MyTree_x2"') == 1
+
+
+@pytest.mark.parametrize(
+    ("export", "message"),
+    [
+        (
+            lambda: to_xml(parse("(give-up-after 2 a)")),
+            "cannot export (give-up-after 2 ...): BT.CPP 4 has no node that counts a child's "
+            "failures over an episode (a blackboard script would, but it is not a node and "
+            "needs the counter initialised outside the tree); export the tree without it",
+        ),
+        (
+            lambda: to_xml(parse("(-> a b)"), ports=(("a", ()),)),
+            "cannot export with ports: they were recorded for 1 leaves, the tree has 2 and "
+            "differs at leaf 2; the tree changed since read_xml: export it without ports=",
+        ),
+        (
+            lambda: to_xml(parse("(-> a b)"), ports=(("a", ()), ("c", ()))),
+            "cannot export with ports: they were recorded for 2 leaves, the tree has 2 and "
+            "differs at leaf 2; the tree changed since read_xml: export it without ports=",
+        ),
+        (
+            lambda: to_xml(parse("a"), ports=(("a", (("ID", "x"),)),)),
+            "cannot export port 'ID' of leaf 'a': a port is an XML name that is not ID, "
+            "_autoremap or a pre/post-condition script",
+        ),
+    ],
+    ids=["give_up_after", "ports_fewer", "ports_other_leaf", "port_name"],
+)
+def test_export_refusals_say_what_is_wrong_and_come_from_the_xml_export(export, message):
+    with pytest.raises(TreeError) as err:
+        export()
+    assert err.value.source == "xml export"
+    assert str(err.value) == f"xml export: {message}"
