@@ -280,15 +280,15 @@ class Evolution:
         if policy == "fixed":
             return self.env.seeds("train", k)
         lc = self.conf.learner
-        c = 0
         if policy == "by_seed" and lc.restart_levels:
             c = self._climb() if climb is None else climb
             if lc.climb_episodes and lc.kind == "greedy" and c >= lc.scouts:
                 k = lc.climb_episodes
-        blocks = max(1, self.env.seed_range // k)
-        block = generation if policy == "rotate" else self.conf.seed % blocks
-        if policy == "by_seed" and lc.restart_levels:
-            block = (self.conf.seed + 1000 * c) % blocks
+            block = (self.conf.seed + 1000 * c) % max(1, self.env.seed_range // k)
+        elif policy == "rotate":
+            block = generation
+        else:
+            block = self.conf.seed % max(1, self.env.seed_range // k)
         return self.env.seeds("train", k * (block + 1))[k * block :]
 
     def initial_population(self) -> list[Any]:
