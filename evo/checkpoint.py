@@ -99,6 +99,8 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "scout_steps"), 3),
     (("learner", "refine_scope"), "all"),
     (("learner", "climb_episodes"), 0),
+    (("learner", "polish_steps"), 0),
+    (("learner", "polish_episodes"), 200),
 )
 
 

@@ -206,6 +206,24 @@ SCHEMA: dict[str, Any] = {
             minimum=0,
             maximum=10_000,
         ),
+        "polish_steps": Key(
+            int,
+            0,
+            "an integer from 0 to 1000 (greedy, with restart_levels: the run's last "
+            "polish_steps steps are a climb of their own from the champion alone, on "
+            "polish_episodes training levels of their own, its neighbours with the rule "
+            "splits and moves (refine, reorder); no restarts in it; 0: off)",
+            minimum=0,
+            maximum=1000,
+        ),
+        "polish_episodes": Key(
+            int,
+            200,
+            "an integer from 1 to 10000 (greedy, with polish_steps: training episodes of the "
+            "polishing climb)",
+            minimum=1,
+            maximum=10_000,
+        ),
         "screen_episodes": Key(
             int,
             0,
@@ -526,6 +544,27 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
             f"than learner.climb_episodes = {learner['climb_episodes']} (or learner.climb_episodes "
             "= 0)"
+        )
+    if greedy and learner["polish_steps"] and not learner["restart_levels"]:
+        raise ConfigError(
+            f"{source}: learner.polish_steps = {learner['polish_steps']} needs "
+            "learner.restart_levels = true (the polishing climb trains on levels of its own), "
+            "or learner.polish_steps = 0"
+        )
+    if greedy and learner["polish_steps"] >= cfg["generations"] and learner["polish_steps"]:
+        raise ConfigError(
+            f"{source}: learner.polish_steps = {learner['polish_steps']} must be smaller than "
+            f"generations = {cfg['generations']} (the polish is the run's last steps, after a "
+            "climb to start from), or 0: off"
+        )
+    if (
+        greedy
+        and learner["polish_steps"]
+        and learner["screen_episodes"] >= learner["polish_episodes"]
+    ):
+        raise ConfigError(
+            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
+            f"than learner.polish_episodes = {learner['polish_episodes']}"
         )
     if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
         raise ConfigError(

@@ -150,6 +150,8 @@ class Evolution:
         #: the tree with the best validation objective so far: (text, objective, fitness)
         self.champion: tuple[str, float, float] | None = None
         self._climb_now = 0  # the greedy climb of the generation being recorded
+        #: the greedy climb that polishes the champion (learner.polish_steps), once begun
+        self.polish_climb: int | None = None
 
     def _validation_seeds(self, n: int) -> list[int]:
         if not n:
@@ -274,7 +276,8 @@ class Evolution:
         every generation, a block of its own for each run seed (modulo the env's seed range).
         With ``learner.restart_levels`` each greedy climb (``climb``, default: the one under
         way) has a block of its own, 1000 blocks after the last climb's; with
-        ``learner.climb_episodes`` the climbs after the scouts have blocks of that size."""
+        ``learner.climb_episodes`` the climbs after the scouts have blocks of that size, and
+        the polishing climb (``learner.polish_steps``) has blocks of ``polish_episodes``."""
         k = self.conf.evaluation.train_episodes
         policy = self.conf.evaluation.seed_policy
         if policy == "fixed":
@@ -282,7 +285,9 @@ class Evolution:
         lc = self.conf.learner
         if policy == "by_seed" and lc.restart_levels:
             c = self._climb() if climb is None else climb
-            if lc.climb_episodes and lc.kind == "greedy" and c >= lc.scouts:
+            if c == self.polish_climb:
+                k = lc.polish_episodes
+            elif lc.climb_episodes and lc.kind == "greedy" and c >= lc.scouts:
                 k = lc.climb_episodes
             block = (self.conf.seed + 1000 * c) % max(1, self.env.seed_range // k)
         elif policy == "rotate":
@@ -389,14 +394,17 @@ class Evolution:
         training episodes; the next population is the beam and the neighbours scored on all.
         With ``restarts``, a stuck step (:meth:`_stuck`), or a scouting climb's last
         (:meth:`_scouted`), is followed, in the same generation, by a new climb from a new
-        first population."""
+        first population. With ``polish_steps``, the step ``polish_steps`` before the last
+        is followed by the polishing climb, from the champion alone (:meth:`_polishing`)."""
         start = time.perf_counter()
         g = self.generation + 1
         lc = self.conf.learner
+        polishing = self._polishing()
+        width = 1 if polishing else lc.beam
         if lc.beam_on == "validation":
-            beam, e0, h0 = self._validation_beam(lc.beam)
+            beam, e0, h0 = self._validation_beam(width)
         else:
-            beam, e0, h0 = self._beam(lc.beam), 0, 0
+            beam, e0, h0 = self._beam(width), 0, 0
         seeds = self.train_seeds(g)
         candidates, parents = self._greedy_candidates(beam)
         candidates, evals, hits, episodes = self._screen(candidates, parents, beam, seeds, g)
@@ -419,7 +427,10 @@ class Evolution:
             e4, h4 = self._update_champion(nxt)
             evals, hits = evals + e4, hits + h4
             episodes += e4 * len(self.validation_seeds)
-        restart = lc.restarts and (self._stuck(nxt, scored) or self._scouted())
+        polish_next = bool(lc.polish_steps) and g == self.conf.generations - lc.polish_steps
+        restart = not polishing and (
+            polish_next or (lc.restarts and (self._stuck(nxt, scored) or self._scouted()))
+        )
         if restart:
             # start a new climb from a new first population; the hall of fame and the
             # champion see this step's trees first (its scores are spent, and counted)
@@ -429,7 +440,10 @@ class Evolution:
                 evals, hits = evals + e4, hits + h4
                 episodes += e4 * len(self.validation_seeds)
             # a scout's successor while it is a scout starts afresh, after them restart_from
-            if lc.restart_from == "champion" and climb + 1 >= lc.scouts:
+            if polish_next:
+                self.polish_climb = climb + 1
+                nxt = [self.cls(self.var.genome(self._champion_tree()))]
+            elif lc.restart_from == "champion" and climb + 1 >= lc.scouts:
                 nxt = self._champion_start(nxt)
             else:
                 nxt = self._breed_first(restart=True)
@@ -454,12 +468,22 @@ class Evolution:
         ``beam`` best behaviours of the stuck climb's last step, other trees than it, unscored
         (the new climb has new levels)."""
         width = self.conf.learner.beam
-        best = parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
+        best = self._champion_tree()
         text = to_text(best)
         # distinct behaviours have distinct texts: of width + 1, at most one is the champion's;
         # self.cls makes new individuals, their fitness not yet valid
         others = [self.cls(i) for i in self._beam(width + 1, stuck) if to_text(to_tree(i)) != text]
         return [self.cls(self.var.genome(best)), *others[:width]]
+
+    def _champion_tree(self) -> Node:
+        """The champion so far; without validation episodes, the hall of fame's best."""
+        return parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
+
+    def _polishing(self) -> bool:
+        """Whether the climb under way polishes the champion (``learner.polish_steps``): one
+        tree in the beam, its neighbours with the rule splits and moves, on
+        ``polish_episodes`` levels of its own, and no restart."""
+        return self.polish_climb is not None and self._climb() == self.polish_climb
 
     def _beam(self, width: int, population: list[Any] | None = None) -> list[Any]:
         """Copies of the ``width`` best trees of distinct behaviours (trees that score alike on
@@ -498,15 +522,17 @@ class Evolution:
 
     def _greedy_candidates(self, beam: list[Any]) -> tuple[list[Any], list[int]]:
         """Every neighbour of the beam's trees, once, not a beam tree, within the limits; and
-        for each, the index of the beam tree it is a neighbour of (the first one)."""
+        for each, the index of the beam tree it is a neighbour of (the first one). In the
+        polishing climb (:meth:`_polishing`), with the rule splits and moves."""
         lc = self.conf.learner
         # the neighbours' flat form: genomes nest Fallbacks of more than four children
         seen = {to_text(join(*split(to_tree(p)))) for p in beam}
         candidates, parents = [], []
         after_scouts = self._climb() >= lc.scouts
+        polishing = self._polishing()
         for k, p in enumerate(beam):
-            refine = lc.refine and (
-                lc.refine_scope == "all" or (k == 0 and after_scouts)
+            refine = polishing or (
+                lc.refine and (lc.refine_scope == "all" or (k == 0 and after_scouts))
             )  # "best_after_scouts": the beam's best tree, once the scouting climbs are over
             for tree in neighbours(
                 to_tree(p),
@@ -514,7 +540,7 @@ class Evolution:
                 max_rules=lc.max_rules,
                 last_rule=lc.last_rule,
                 refine=refine,
-                reorder=lc.reorder,
+                reorder=lc.reorder or polishing,
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,
             ):
@@ -881,6 +907,7 @@ class Evolution:
             "wall_seconds": self.wall_seconds,
             "seed_trees": [to_text(t) for t in self.seed_trees],
             "champion": self.champion,
+            "polish_climb": self.polish_climb,
             "validation_evaluations": self.validation_evaluations,
             "python_random": self.rng.getstate(),
             "config_sha256": config_digest(self.cfg),
@@ -934,6 +961,7 @@ class Evolution:
         champion = state.get("champion")
         self.champion = tuple(champion) if champion is not None else None
         self.validation_evaluations = state.get("validation_evaluations", 0)
+        self.polish_climb = state.get("polish_climb")
         version, internal, gauss = state["python_random"]
         self.rng.setstate((version, tuple(internal), gauss))
 

@@ -379,6 +379,8 @@ LATER_LEARNER_KEYS = [
     ("learner", "scout_steps"),
     ("learner", "refine_scope"),
     ("learner", "climb_episodes"),
+    ("learner", "polish_steps"),
+    ("learner", "polish_episodes"),
 ]
 
 
@@ -1135,3 +1137,128 @@ def test_climb_episodes_leaves_a_gp_run_as_it_was():
     assert len(evo.train_seeds(1)) == evo.conf.evaluation.train_episodes
     strip = [{k: v for k, v in r.items() if k != "wall_seconds"} for r in evo.logbook]
     assert strip == [{k: v for k, v in r.items() if k != "wall_seconds"} for r in plain.logbook]
+
+
+# -- polish_steps: the run's last steps polish the champion on many levels ------------------
+
+
+def polishing(**over):
+    """scouting over 6 steps, the last 2 a polishing climb on 5 levels of its own."""
+    return scouting(
+        **{
+            "generations": 6,
+            "learner__polish_steps": 2,
+            "learner__polish_episodes": 5,
+            **over,
+        }
+    )
+
+
+def test_the_last_polish_steps_climb_from_the_champion_alone_on_levels_of_their_own():
+    evo = Evolution(toy_config(**polishing()), None, progress=False)
+    calls = []
+    real = evo._greedy_candidates
+
+    def spy(beam):
+        calls.append((evo.generation + 1, [to_text(to_tree(i)) for i in beam], evo._polishing()))
+        return real(beam)
+
+    evo._greedy_candidates = spy
+    evo.run(4)
+    champion = evo.champion[0]
+    assert [to_text(to_tree(i)) for i in evo.population] == [champion]  # the champion alone
+    assert len(evo.population[0].cases) == 5  # scored on the polishing climb's 5 levels
+    evo.run(6)
+    climbs = [r["climb"] for r in evo.logbook]
+    assert evo.polish_climb == climbs[4] > climbs[3]  # begun after step 4 ...
+    assert climbs[4:] == [evo.polish_climb] * 3  # ... and never restarted
+    assert [c[2] for c in calls] == [False] * 4 + [True, True]
+    assert calls[4][1] == [champion]  # the beam is the champion alone, then one tree
+    assert len(calls[5][1]) == 1
+    levels = set(evo.train_seeds(0, evo.polish_climb))
+    assert len(levels) == 5
+    assert all(levels.isdisjoint(evo.train_seeds(0, c)) for c in set(climbs[:4]))
+
+
+def test_a_polishing_step_tries_the_rule_splits_and_moves():
+    evo = Evolution(toy_config(**polishing()), None, progress=False)
+    evo.run(3)  # the polishing climb not yet begun
+    assert evo.polish_climb is None
+    beam = evo._beam(1)
+    tree = to_tree(beam[0])
+    plain, _ = evo._greedy_candidates(beam)
+    evo.polish_climb = evo._climb()  # as if the climb under way were the polishing one
+    polished, _ = evo._greedy_candidates(beam)
+    lc = evo.conf.learner
+    wanted = neighbours(
+        tree,
+        evo.vocabulary,
+        max_rules=lc.max_rules,
+        max_conditions=lc.max_conditions,
+        last_rule=lc.last_rule,
+        refine=True,
+        reorder=True,
+        inverter=evo.var.inverter,
+    )
+    texts = {to_text(to_tree(i)) for i in polished}
+    assert len(polished) > len(plain)
+    assert {to_text(to_tree(i)) for i in plain} < texts
+    assert texts <= {to_text(t) for t in wanted}
+
+
+def test_every_episode_of_a_polished_run_is_logged_as_played(monkeypatch):
+    import evobt.evo.engine as engine_module
+
+    played = []
+    real = engine_module.evaluate_trees
+
+    def counting(trees, seeds, *args, **kw):
+        results, evals, hits = real(trees, seeds, *args, **kw)
+        if list(seeds) != evo.test_seeds:
+            played.append(evals * len(seeds))
+        return results, evals, hits
+
+    monkeypatch.setattr(engine_module, "evaluate_trees", counting)
+    evo = Evolution(toy_config(**polishing()), None, progress=False)
+    evo.run()
+    assert evo.polish_climb is not None
+    assert sum(r["episodes"] for r in evo.logbook) == sum(played)
+
+
+@pytest.mark.parametrize("stop", [3, 4, 5])  # before, as and after the polishing climb begins
+def test_a_polished_run_resumes_like_left_alone(tmp_path, stop):
+    cfg = toy_config(**polishing())
+    runs = {}
+    for name, generations in (("whole", None), ("part", stop)):
+        runfolder.new_run_dir(cfg, tmp_path / name)
+        runs[name] = Evolution(cfg, tmp_path / name, progress=False)
+        runs[name].run(generations)
+    Evolution.resume(tmp_path / "part", progress=False).run()
+    assert runs["whole"].polish_climb is not None
+    assert log_without_time(tmp_path / "part") == log_without_time(tmp_path / "whole")
+    best = [(tmp_path / name / "best.bt").read_text() for name in runs]
+    assert best[0] == best[1]
+
+
+@pytest.mark.parametrize(
+    ("over", "message"),
+    [
+        (
+            greedy(learner__polish_steps=1),
+            "learner.polish_steps = 1 needs learner.restart_levels = true",
+        ),
+        (
+            polishing(learner__polish_steps=6),
+            "learner.polish_steps = 6 must be smaller than generations = 6",
+        ),
+        (
+            polishing(learner__polish_episodes=1, learner__screen_episodes=1),
+            "learner.screen_episodes = 1 must be smaller than learner.polish_episodes = 1",
+        ),
+        (polishing(learner__polish_episodes=0), r"learner.polish_episodes.*integer from 1"),
+    ],
+    ids=["without_restart_levels", "whole_run", "screen_not_smaller", "no_levels"],
+)
+def test_bad_polish_options_name_the_key_and_what_they_need(over, message):
+    with pytest.raises(ConfigError, match=message):
+        toy_config(**over)
