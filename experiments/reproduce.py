@@ -257,6 +257,15 @@ REFERENCES: dict[str, Reference] = {
         "about 50 min on 2 cores",
         before_scouts=False,
     ),
+    "platformer_polish_ablation": _platformer_default(
+        "the platformer default's ablation: its 11th step polishes the champion alone on 200 "
+        "levels of its own, with the rule splits and moves (learner.polish_steps = 1), 10 seeds",
+        "platformer_polish_ablation",
+        10,
+        ("learner.polish_steps=1",),
+        "about 30 min on 2 cores",
+        before_scouts=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
