@@ -266,6 +266,12 @@ def _generated_code(tree: Node, kinds: tuple[int, ...]) -> CodeType:
     return compile("\n".join(out) + "\n", f"<bt.Runner tree of {len(nodes)} nodes>", "exec")
 
 
+def clear_code_cache() -> None:
+    """Forget the compiled code of every tree (this process only): a benchmark that times
+    trees as a new generation meets them, their compilation included."""
+    _generated_code.cache_clear()
+
+
 # -- generated code per kind (fast path): (index, node, children's indices, child) -> body ----
 
 Child = Callable[[int, str], list[str]]

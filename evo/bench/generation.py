@@ -116,10 +116,14 @@ def _per_worker(
     return [by_pid(p) for p in pids]
 
 
-def _serial_pass(tasks: list[Any], min_s: float = 1.0) -> tuple[int, float, float]:
+def _serial_pass(
+    tasks: list[Any], min_s: float = 1.0, timed: list[Any] | None = None
+) -> tuple[int, float, float]:
     """In a worker: evaluate ``tasks`` for at least ``min_s`` seconds to warm up (and to let
-    the other workers start), then repeatedly for at least ``min_s`` timed. Returns (pid, wall
-    seconds, CPU seconds) per timed pass."""
+    the other workers start), then ``timed`` (default: ``tasks``) repeatedly for at least
+    ``min_s`` timed, each pass of ``timed`` with the trees' compiled code forgotten first (as
+    a new generation meets them). Returns (pid, wall seconds, CPU seconds) per timed pass."""
+    from evobt.bt.runner_kinds import clear_code_cache
     from evobt.evo.evaluation import evaluate_task
 
     t0 = time.perf_counter()
@@ -129,17 +133,22 @@ def _serial_pass(tasks: list[Any], min_s: float = 1.0) -> tuple[int, float, floa
     passes = 0
     c0, t0 = time.process_time(), time.perf_counter()
     while passes == 0 or time.perf_counter() - t0 < min_s:
-        for t in tasks:
+        if timed is not None:
+            clear_code_cache()
+        for t in tasks if timed is None else timed:
             evaluate_task(t)
         passes += 1
     return os.getpid(), (time.perf_counter() - t0) / passes, (time.process_time() - c0) / passes
 
 
-def independent_passes(tasks: list[Any], workers: int, min_s: float = 1.0) -> dict[str, float]:
+def independent_passes(
+    tasks: list[Any], workers: int, min_s: float = 1.0, timed: list[Any] | None = None
+) -> dict[str, float]:
     """``workers`` processes each evaluate all of ``tasks`` at the same time, with no
     scheduling between them: the slowdown of each against one process alone is what the
     hardware (shared caches, memory, clock) and the other jobs on the machine take from any
-    parallel backend; each process warms up and then times for ``min_s`` seconds. Returns
+    parallel backend; each process warms up on ``tasks`` and then times passes of ``timed``
+    (default ``tasks``; see :func:`_serial_pass`) for ``min_s`` seconds. Returns
     ``wall_s`` and ``cpu_s`` (mean per process) and ``distinct`` (whether every pass ran in
     its own process)."""
     import concurrent.futures as cf
@@ -147,7 +156,7 @@ def independent_passes(tasks: list[Any], workers: int, min_s: float = 1.0) -> di
 
     ctx = multiprocessing.get_context("spawn")
     with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        out = list(pool.map(_serial_pass, [tasks] * workers, [min_s] * workers))
+        out = list(pool.map(_serial_pass, [tasks] * workers, [min_s] * workers, [timed] * workers))
     return {
         "wall_s": statistics.fmean(o[1] for o in out),
         "cpu_s": statistics.fmean(o[2] for o in out),
@@ -162,14 +171,18 @@ def bench_generation(
     repeats: int = 3,
     backends: tuple[str, ...] = ("serial", "process", "dask"),
     dask_address: str = "",
+    timed_tasks: list[Any] | None = None,
 ) -> dict[str, Any]:
-    """Evaluations per second of one generation (``tasks``) on each backend, side by side.
+    """Evaluations per second of one generation on each backend, side by side.
 
     In each of ``repeats`` rounds, every backend in turn is started, warmed by one full map
-    (its start-up cost, ``startup_s`` = construction + first map - timed map, median over the
-    rounds, is excluded from the rate), timed on a second map, and closed, so only one backend
-    is alive at a time; the best round counts. The process backend runs with 1 worker and
-    with ``workers`` (0: all cores).
+    of ``tasks`` (its start-up cost, ``startup_s`` = construction + first map - timed map,
+    median over the rounds, is excluded from the rate), timed on a second map, and closed, so
+    only one backend is alive at a time; the best round counts. The timed map is of
+    ``timed_tasks`` when given, trees that no process has met (as a GP generation's are new:
+    compiling a tree is part of its cost; this process forgets its compiled code before each
+    round, for the serial backend), else ``tasks`` again. The process backend runs with 1
+    worker and with ``workers`` (0: all cores).
 
     On a machine shared with other jobs, wall-clock speedup measures the share of the cores
     the run got as much as the backend, so CPU time is measured too (per worker, in the best
@@ -192,19 +205,20 @@ def bench_generation(
     if not tasks:
         raise ValueError("bench_generation needs at least one task")
     load_before = os.getloadavg()
-    out: dict[str, Any] = {"tasks": len(tasks)}
+    timed = tasks if timed_tasks is None else timed_tasks
+    out: dict[str, Any] = {"tasks": len(timed)}
     m = _Measured(specs)
     for _ in range(repeats):
         # One backend alive at a time: a live dask client or pool thread in this process
         # would slow the serial baseline (GIL) and flatter the parallel speedups.
         for label, name, w in specs:
-            _measure_backend(label, name, w, tasks, m, out, dask_address)
+            _measure_backend(label, name, w, (tasks, timed), m, out, dask_address)
     serial_cpu = sum(m.cpu["serial"][1]) if "serial" in m.cpu else None
     serial_best = min(m.times["serial"]) if "serial" in m.times else None
     for label, _name, w in specs:
         out[label] = _backend_row(label, w, len(tasks), m, serial_best, serial_cpu)
     if serial_best is not None and n > 1 and "process" in backends:
-        ind = independent_passes(tasks, n)
+        ind = independent_passes(tasks, n, timed=timed_tasks)
         ind["ceiling"] = serial_best / ind["wall_s"]
         out["independent"] = ind
     out["load_before"] = list(load_before)
@@ -233,7 +247,7 @@ class _Measured:
     """What the rounds of :func:`bench_generation` measured, per backend label."""
 
     def __init__(self, specs: list[tuple[str, str, int]]) -> None:
-        self.reference: list[float] | None = None
+        self.reference: list[float] | None = None  # the first backend's fitnesses, both maps
         self.same: dict[str, bool] = {label: True for label, _n, _w in specs}
         self.times: dict[str, list[float]] = {label: [] for label, _n, _w in specs}
         self.startup: dict[str, list[float]] = {label: [] for label, _n, _w in specs}
@@ -245,32 +259,37 @@ def _measure_backend(
     label: str,
     name: str,
     w: int,
-    tasks: list[Any],
+    maps: tuple[list[Any], list[Any]],
     m: _Measured,
     out: dict[str, Any],
     dask_address: str = "",
 ) -> None:
-    """One round of one backend: start it, warm it with a map, time a second map, close it."""
+    """One round of one backend: start it, warm it with a map of ``maps[0]``, time a map of
+    ``maps[1]``, close it."""
+    from evobt.bt.runner_kinds import clear_code_cache
     from evobt.evo.backends import make_backend
 
+    tasks, timed = maps
+    if timed is not tasks:
+        clear_code_cache()  # the serial backend evaluates here: its timed trees are new
     t0 = time.perf_counter()
     with make_backend(name, workers=w, dask_address=dask_address) as b:
         res = b.map(tasks)  # warm: workers started, envs and layouts cached
         first = time.perf_counter() - t0
-        errors = [r.error for r in res if r.error]
-        if errors:
-            raise RuntimeError(f"benchmark evaluation failed on {label}: {errors[0]}")
-        fits = [r.fitness for r in res]
-        if m.reference is None:
-            m.reference = fits
-            out["episodes"] = sum(r.episodes for r in res)
-            out["steps"] = sum(r.steps for r in res)
-        m.same[label] = m.same[label] and fits == m.reference
         w0, p0 = _worker_cpu_s(b), time.process_time()
         t0 = time.perf_counter()
-        b.map(tasks)
+        timed_res = b.map(timed)
         wall = time.perf_counter() - t0
         p1, w1 = time.process_time(), _worker_cpu_s(b)
+        errors = [r.error for r in res + timed_res if r.error]
+        if errors:
+            raise RuntimeError(f"benchmark evaluation failed on {label}: {errors[0]}")
+        fits = [r.fitness for r in res + timed_res]
+        if m.reference is None:
+            m.reference = fits
+            out["episodes"] = sum(r.episodes for r in timed_res)
+            out["steps"] = sum(r.steps for r in timed_res)
+        m.same[label] = m.same[label] and fits == m.reference
         if not m.times[label] or wall < min(m.times[label]):
             per_worker = [b1 - a1 for a1, b1 in zip(w0, w1, strict=True)]
             m.cpu[label] = (0.0 if b.name == "serial" else p1 - p0, per_worker)

@@ -108,9 +108,14 @@ def _generations(
     if quick:
         fetch_cfg["population"]["size"] = min(fetch_cfg["population"]["size"], 32)
     fetch_tasks = generation_tasks(fetch_cfg)
+    # timed: another generation's trees, new to every process, as a GP generation's are
     gen: dict[str, Any] = {
         "fetch": bench_generation(
-            fetch_tasks, workers=n, repeats=1 if quick else 3, backends=backends
+            fetch_tasks,
+            workers=n,
+            repeats=1 if quick else 3,
+            backends=backends,
+            timed_tasks=generation_tasks(fetch_cfg, seed=fetch_cfg["seed"] + 1),
         )
     }
     gen["fetch"]["population"] = fetch_cfg["population"]["size"]
@@ -118,7 +123,11 @@ def _generations(
     say("one generation: platformer population on every backend")
     p_cfg = platformer_config(population=24 if quick else 48)
     gen["platformer"] = bench_generation(
-        generation_tasks(p_cfg), workers=n, repeats=1 if quick else 3, backends=backends
+        generation_tasks(p_cfg),
+        workers=n,
+        repeats=1 if quick else 3,
+        backends=backends,
+        timed_tasks=generation_tasks(p_cfg, seed=p_cfg["seed"] + 1),
     )
     gen["platformer"]["population"] = p_cfg["population"]["size"]
     gen["platformer"]["train_episodes"] = p_cfg["evaluation"]["train_episodes"]

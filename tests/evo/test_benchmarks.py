@@ -88,6 +88,40 @@ def test_bench_generation_reports_every_backend_and_identical_results():
         B.bench_generation([], backends=("serial",))
 
 
+def test_bench_generation_times_a_new_generation_with_its_code_compiled_anew(monkeypatch):
+    import evobt.bt.runner_kinds as kinds
+    import evobt.evo.backends as backends
+
+    cfg = tiny_fetch_config()
+    tasks = B.generation_tasks(cfg)[:2]
+    timed = B.generation_tasks(cfg, seed=cfg["seed"] + 1)[:3]
+    assert {t.tree_text for t in timed} != {t.tree_text for t in tasks}
+    seen, cleared = [], []
+    real_eval, real_clear = backends.evaluate_task, kinds.clear_code_cache
+
+    def evaluate(task):
+        seen.append(task.tree_text)
+        return real_eval(task)
+
+    def clear():
+        cleared.append(len(seen))
+        real_clear()
+
+    monkeypatch.setattr(backends, "evaluate_task", evaluate)
+    monkeypatch.setattr(kinds, "clear_code_cache", clear)
+    out = B.bench_generation(tasks, workers=1, repeats=2, backends=("serial",), timed_tasks=timed)
+    assert out["tasks"] == 3 and out["episodes"] == 3  # the timed generation's
+    texts = [t.tree_text for t in tasks]
+    later = [t.tree_text for t in timed]
+    assert seen == (texts + later) * 2  # each round: warm on tasks, then the timed map
+    assert cleared == [0, 5]  # the compiled code forgotten before each round
+    assert out["serial"]["same_results"] is True
+    # the ceiling's passes forget the compiled code before each timed pass too
+    cleared.clear()
+    pid, wall, cpu = B.generation._serial_pass(tasks, 0.0, timed)
+    assert cleared and wall > 0 and cpu >= 0
+
+
 def test_bench_cache_reads_the_runs_log():
     cfg = tiny_fetch_config()
     c = B.bench_cache(cfg, generations=2, backend=SerialBackend())
