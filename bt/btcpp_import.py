@@ -196,7 +196,7 @@ def _parse_elements(text: str, source: str) -> _Element:
     parser.EndElementHandler = lambda tag: stack.pop()
     parser.CharacterDataHandler = chars
     try:
-        parser.Parse(text, True)
+        parser.Parse(text, True)  # a document without an element is an error here too
     except expat.ExpatError as e:
         raise TreeError(
             f"malformed XML: {expat.ErrorString(e.code)}",
@@ -204,10 +204,6 @@ def _parse_elements(text: str, source: str) -> _Element:
             line=e.lineno,
             column=e.offset + 1,
         ) from None
-    except RecursionError:
-        raise TreeError("XML nested too deeply", source=source) from None
-    if not root:
-        raise TreeError("no XML element found", source=source, line=1, column=1)
     return root[0]
 
 
@@ -371,7 +367,7 @@ class _Builder:
         self.check_scope(el, written)
         if el.children:
             raise el.error("a leaf cannot have child elements")
-        if written in self.docs.trees and written not in ("Action", "Condition"):
+        if written in self.docs.trees:
             raise el.error(
                 f"names a <BehaviorTree>: write <SubTree ID={written!r}/> to use it (BT.CPP "
                 "would not load it as a leaf)"
