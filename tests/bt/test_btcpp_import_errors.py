@@ -107,3 +107,121 @@ def test_an_unknown_leaf_is_refused_at_its_element_with_the_closest_names():
     e = leaf_error("<movv/>", vocabulary=Vocabulary(actions=("move", "b"), conditions=()))
     assert isinstance(e, UnknownLeafError)
     assert e.message == "unknown leaf 'movv': did you mean 'move'?"
+
+
+def trees_error(*trees: str, reader=from_xml) -> TreeError:
+    xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n' + "\n".join(trees) + "\n</root>\n"
+    with pytest.raises(TreeError) as info:
+        reader(xml, source="f.xml")
+    return info.value
+
+
+def tree(body: str, tree_id: str = "T") -> str:
+    return f'  <BehaviorTree ID="{tree_id}">{body}</BehaviorTree>'
+
+
+@pytest.mark.parametrize(
+    ("trees", "where", "message"),
+    [
+        (
+            [tree("<SubTree/>")],
+            (2, 24),
+            "<SubTree>: needs an ID attribute naming a <BehaviorTree>",
+        ),
+        (
+            [tree('<SubTree ID="A" x="{a}" y="{b}"/>'), tree("<a/>", "A")],
+            (2, 24),
+            "<SubTree>: port remapping (x, y) is not supported: the subtree is inlined; use "
+            '_autoremap="true" with the same keys',
+        ),
+        (
+            [tree('<SubTree ID="B"/>'), tree("<a/>", "A")],
+            (2, 24),
+            "<SubTree>: no <BehaviorTree ID='B'>; found ['A', 'T'] (a tree registered in C++ is "
+            "not in the file: <include> the file that defines it)",
+        ),
+        (  # T -> A -> T -> A: refused where A would be inlined inside itself
+            [tree('<SubTree ID="A"/>'), tree('<SubTree ID="T"/>', "A")],
+            (2, 24),
+            "<SubTree>: subtree 'A' uses itself: A -> T",
+        ),
+        (
+            [tree('<SubTree ID="A"/>'), tree("<a/><b/>", "A")],
+            (3, 3),
+            "<BehaviorTree>: must hold exactly one root node, found 2",
+        ),
+        (  # only Parallel has attributes of its own
+            [tree('<Sequence success_count="1"><a/></Sequence>')],
+            (2, 24),
+            "<Sequence>: attribute 'success_count' is not supported; allowed: name",
+        ),
+        (
+            [tree('<Parallel foo="1"><a/></Parallel>')],
+            (2, 24),
+            "<Parallel>: attribute 'foo' is not supported; allowed: name, success_count, "
+            "failure_count",
+        ),
+        ([tree("<Sequence/>")], (2, 24), "<Sequence>: needs at least one child element"),
+    ],
+    ids=[
+        "subtree_without_id",
+        "remapping",
+        "missing_subtree",
+        "cycle",
+        "two_roots",
+        "sequence_attribute",
+        "parallel_attribute",
+        "empty_sequence",
+    ],
+)
+def test_a_subtree_or_control_node_that_cannot_be_read_is_refused_with_the_reason(
+    trees, where, message
+):
+    e = trees_error(*trees)
+    assert (e.source, e.line, e.column, e.message) == ("f.xml", *where, message)
+
+
+def test_autoremap_1_shares_the_blackboard_as_true_does():
+    from evobt.bt.btcpp_xml import read_xml
+
+    inner = tree('<a x="{k}"/>', "A")
+    for flag in ("true", "1", " TRUE "):
+        xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n'
+        xml += tree(f'<SubTree ID="A" _autoremap="{flag}"/>') + "\n" + inner + "\n</root>\n"
+        assert read_xml(xml).tree == parse("a")
+    e = trees_error(tree('<SubTree ID="A" _autoremap="0"/>'), inner, reader=read_xml)
+    assert e.message.startswith("<a>: port x='{k}' of leaf 'a' in subtree 'A': the subtree has")
+
+
+def nested(n: int, leaf: str = "<a/>") -> str:
+    return "<Inverter>" * n + leaf + "</Inverter>" * n
+
+
+@pytest.fixture
+def deep_stack():
+    """Room on the stack for 200 levels under a tracer or mutmut's trampolines too."""
+    import sys
+
+    before = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(before, 20_000))
+    yield
+    sys.setrecursionlimit(before)
+
+
+def test_elements_nested_200_deep_are_read_and_201_refused_a_subtree_counting_as_one(
+    deep_stack,
+):
+    from evobt.bt.btcpp_import import MAX_NESTING
+
+    assert MAX_NESTING == 200
+    xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n{}\n</root>\n'
+    assert from_xml(xml.format(tree(nested(199)))) == parse("(not " * 199 + "a" + ")" * 199)
+    deep = trees_error(tree(nested(200)))
+    assert deep.message == "<a>: trees nested deeper than 200 levels are not supported"
+    # the SubTree element is one level, its tree's root the next
+    assert from_xml(xml.format(tree('<SubTree ID="A"/>') + "\n" + tree(nested(198), "A")))
+    deep = trees_error(tree('<SubTree ID="A"/>'), tree(nested(199), "A"))
+    assert deep.message == "<a>: trees nested deeper than 200 levels are not supported"
+    sequences = "<Sequence>" * 199 + "<a/>" + "</Sequence>" * 199
+    assert from_xml(xml.format(tree(sequences)))
+    assert trees_error(tree("<Sequence>" + sequences + "</Sequence>")).line == 2
