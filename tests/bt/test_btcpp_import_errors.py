@@ -225,3 +225,108 @@ def test_elements_nested_200_deep_are_read_and_201_refused_a_subtree_counting_as
     sequences = "<Sequence>" * 199 + "<a/>" + "</Sequence>" * 199
     assert from_xml(xml.format(tree(sequences)))
     assert trees_error(tree("<Sequence>" + sequences + "</Sequence>")).line == 2
+
+
+@pytest.mark.parametrize(
+    ("xml", "where", "message"),
+    [
+        (
+            '<BehaviorTree ID="T"><a/></BehaviorTree>\n',
+            (1, 1),
+            '<BehaviorTree>: expected <root BTCPP_format="4"> as the top element',
+        ),
+        (  # a tree without an ID is the tree of ID ""
+            '<root BTCPP_format="4">\n  <BehaviorTree><a/></BehaviorTree>\n'
+            "  <BehaviorTree><b/></BehaviorTree>\n</root>\n",
+            (3, 3),
+            "<BehaviorTree>: a second <BehaviorTree ID=''>",
+        ),
+        (
+            '<root BTCPP_format="4">\n  <BehaviorTree ID="T"><a/></BehaviorTree>\n'
+            "  <Foo/>\n</root>\n",
+            (3, 3),
+            "<Foo>: expected <BehaviorTree>, <include> or <TreeNodesModel> in <root>",
+        ),
+        (
+            '<root BTCPP_format="4">\n  <TreeNodesModel/>\n</root>\n',
+            (1, 1),
+            "<root>: has no <BehaviorTree ID=...> element",
+        ),
+        (
+            '<root BTCPP_format="4">\n  <BehaviorTree ID="A"><a/></BehaviorTree>\n'
+            '  <BehaviorTree ID="B"><b/></BehaviorTree>\n</root>\n',
+            (1, 1),
+            "<root>: several <BehaviorTree> (['A', 'B']) and no main_tree_to_execute: name the "
+            "tree to import (tree_id=..., or evobt show --tree-id ID)",
+        ),
+        (
+            '<root BTCPP_format="4">\n  <include ros_pkg="p" path="x.xml"/>\n</root>\n',
+            (2, 3),
+            "<include>: ros_pkg includes are not supported; use a relative path",
+        ),
+        (
+            '<root BTCPP_format="4">\n  <include/>\n</root>\n',
+            (2, 3),
+            "<include>: needs a path attribute",
+        ),
+    ],
+    ids=["not_root", "two_without_id", "other_element", "no_tree", "several", "ros", "no_path"],
+)
+def test_a_file_whose_root_cannot_be_read_is_refused_with_the_reason(xml, where, message):
+    e = error_of(xml)
+    assert (e.source, e.line, e.column, e.message) == ("f.xml", *where, message)
+
+
+def test_only_action_and_condition_models_describe_leaves():
+    from evobt.bt.btcpp_xml import read_xml
+
+    def read(model_tag):
+        xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n'
+        xml += tree('<SubTree ID="A"/>') + "\n" + tree("<a/>", "A") + "\n"
+        xml += f'  <TreeNodesModel><{model_tag} ID="a"><input_port name="x" default="{{k}}"/>'
+        xml += f"</{model_tag}></TreeNodesModel>\n</root>\n"
+        return read_xml(xml, source="f.xml")
+
+    assert read("Decorator").tree == parse("a")  # a Decorator model is not leaf a's
+    with pytest.raises(TreeError, match=r"^f.xml:3:24: <a>: port x='\{k\}' \(its default in"):
+        read("Action")
+
+
+def included(tmp_path, main_body: str, files: dict[str, str]) -> TreeError:
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(text)
+    main = tmp_path / "main.xml"
+    main.write_text('<root BTCPP_format="4">\n' + main_body + "\n</root>\n")
+    with pytest.raises(TreeError) as info:
+        from_xml(main.read_text(), source=str(main), path=main)
+    return info.value
+
+
+def test_include_refusals_name_the_include_and_what_went_wrong(tmp_path):
+    main = str(tmp_path / "main.xml")
+    e = included(tmp_path / "a", '  <include path="../x.xml"/>', {})
+    assert e.message == f"<include>: include '../x.xml' leaves the folder {str(tmp_path / 'a')!r}"
+    e = included(tmp_path, '  <include path="none.xml"/>', {})
+    assert (e.source, e.line, e.message) == (
+        main,
+        2,
+        "<include>: cannot read include 'none.xml': No such file or directory",
+    )
+    sub = '<root BTCPP_format="4">\n  <BehaviorTree ID="S"><a/></BehaviorTree>\n</root>\n'
+    e = included(tmp_path, '  <include path="s.xml"/>\n  <include path="s.xml"/>', {"s.xml": sub})
+    assert (e.line, e.message) == (
+        3,
+        "<include>: include 's.xml' is included twice (or includes itself)",
+    )
+    # an error inside an included file is that file's, at its line
+    bad = '<root BTCPP_format="4">\n  <BehaviorTree ID="S"><a></b></BehaviorTree>\n</root>\n'
+    e = included(tmp_path, '  <include path="lib/bad.xml"/>', {"lib/bad.xml": bad})
+    assert (e.source, e.line) == (str((tmp_path / "lib/bad.xml").resolve()), 2)
+    assert e.message == "malformed XML: mismatched tag"
+    # an included file's own includes are read relative to it
+    nested = '<root BTCPP_format="4">\n  <include path="../none.xml"/>\n</root>\n'
+    e = included(tmp_path, '  <include path="lib/n.xml"/>', {"lib/n.xml": nested})
+    assert e.message == "<include>: cannot read include '../none.xml': No such file or directory"
+    assert e.source == str((tmp_path / "lib/n.xml").resolve())
