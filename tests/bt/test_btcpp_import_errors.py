@@ -330,3 +330,206 @@ def test_include_refusals_name_the_include_and_what_went_wrong(tmp_path):
     e = included(tmp_path, '  <include path="lib/n.xml"/>', {"lib/n.xml": nested})
     assert e.message == "<include>: cannot read include '../none.xml': No such file or directory"
     assert e.source == str((tmp_path / "lib/n.xml").resolve())
+
+
+def one_tree_error(body: str, reader=from_xml) -> TreeError:
+    return trees_error(tree(body), reader=reader)
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        ("<Action/>", "<Action>: needs an ID attribute naming the leaf"),
+        (
+            '<a _post="x:=1" _skipIf="y"/>',
+            "<a>: pre/post-condition scripts (_post, _skipIf) are not supported: evobt nodes "
+            "have no blackboard; remove them",
+        ),
+        (
+            '<Repeat num_cycles="1" foo="2"><a/></Repeat>',
+            "<Repeat>: attribute 'foo' is not supported; allowed: name, num_cycles",
+        ),
+        (
+            '<Repeat num_cycles="1"><a/><b/></Repeat>',
+            "<Repeat>: takes exactly one child element, found 2",
+        ),
+        (
+            '<Parallel success_count="x"><a/></Parallel>',
+            "<Parallel>: attribute success_count='x' is not an integer",
+        ),
+        (
+            '<Parallel success_count="0"><a/><b/></Parallel>',
+            "<Parallel>: success_count=0 failure_count=1 with 2 children cannot be represented: "
+            "evobt's (par K ...) fails exactly when success is out of reach, i.e. "
+            "failure_count must be 3",
+        ),
+        (
+            '<Parallel success_count="1" failure_count="0"><a/><b/></Parallel>',
+            "<Parallel>: success_count=1 failure_count=0 with 2 children cannot be represented: "
+            "evobt's (par K ...) fails exactly when success is out of reach, i.e. "
+            "failure_count must be 2",
+        ),
+    ],
+    ids=[
+        "action_without_id",
+        "scripts",
+        "repeat_attribute",
+        "repeat_children",
+        "not_int",
+        "zero",
+        "zero_failures",
+    ],
+)
+def test_a_node_written_wrongly_is_refused_with_the_reason(body, message):
+    e = one_tree_error(body)
+    assert (e.line, e.column, e.message) == (2, 24, message)
+
+
+def test_the_no_kind_refusal_says_what_to_do():
+    e = one_tree_error('<Delay delay_msec="5"><a/></Delay>')
+    assert e.message == (
+        "<Delay>: not supported: evobt has no node kind with its BT.CPP semantics (remove it, "
+        "or replace it by a leaf of your own)"
+    )
+
+
+@pytest.mark.parametrize(
+    ("success", "failure", "threshold"),
+    [
+        ("-1", "1", 3),  # BT.CPP's defaults: all must succeed, one failure fails
+        ("-2", "2", 2),
+        ("-3", "3", 1),
+        ("2", "-2", 2),  # failure_count -2 of 3 children: 2
+        ("1", "-1", 1),
+        ("3", "-3", 3),
+    ],
+)
+def test_negative_parallel_counts_count_from_the_number_of_children(success, failure, threshold):
+    xml = '<root BTCPP_format="4">\n' + tree(
+        f'<Parallel success_count="{success}" failure_count="{failure}"><a/><b/><c/></Parallel>'
+    )
+    assert from_xml(xml + "\n</root>\n") == parse(f"(par {threshold} a b c)")
+
+
+def test_a_repeat_of_one_may_have_a_name_and_counts_as_a_level(deep_stack):
+    named = tree('<Repeat num_cycles="1" name="again"><a/></Repeat>')
+    assert from_xml('<root BTCPP_format="4">\n' + named + "\n</root>\n") == parse("(repeat 1 a)")
+    chain = '<Repeat num_cycles="1">' * 199 + "<a/>" + "</Repeat>" * 199
+    assert from_xml('<root BTCPP_format="4">\n' + tree(chain) + "\n</root>\n")
+    deeper = '<Repeat num_cycles="1">' + chain + "</Repeat>"
+    assert one_tree_error(deeper).message == (
+        "<a>: trees nested deeper than 200 levels are not supported"
+    )
+
+
+@pytest.mark.parametrize(
+    ("ports", "refused"),
+    [
+        ('x="{k}"', True),
+        ('x=" {k} "', True),  # spaces around a pointer, as BT.CPP strips them
+        ('x="&#9;{k}"', False),  # a tab (the XML's attribute rules keep &#9;): a literal
+        ('x="{}"', False),  # too short to name an entry
+        ('x="{@}"', False),  # the root blackboard
+        ('x="X{k}X"', False),  # only spaces are stripped
+        ('y="literal" x="{k}"', True),  # every port is looked at
+        ('y="{@g}" x="{k}"', True),
+    ],
+)
+def test_which_port_values_a_subtree_without_autoremap_refuses(ports, refused):
+    from evobt.bt.btcpp_xml import read_xml
+
+    xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n'
+    xml += tree('<SubTree ID="A"/>') + "\n" + tree(f"<a {ports}/>", "A") + "\n</root>\n"
+    if not refused:
+        assert read_xml(xml).tree == parse("a")
+        return
+    with pytest.raises(TreeError) as info:
+        read_xml(xml, source="f.xml")
+    key = "x"
+    assert info.value.message.startswith(f"<a>: port {key}=")
+    assert info.value.message.endswith(
+        "of leaf 'a' in subtree 'A': the subtree has its own blackboard (no "
+        '_autoremap="true" on every <SubTree> above it, or a private _key), so inlined it '
+        'would read the parent\'s; use _autoremap="true" and a public key'
+    )
+
+
+def test_a_private_key_is_refused_even_with_autoremap_and_a_model_port_needs_a_default():
+    from evobt.bt.btcpp_xml import read_xml
+
+    def read(leaf, model=""):
+        xml = '<root BTCPP_format="4" main_tree_to_execute="T">\n'
+        xml += tree('<SubTree ID="A" _autoremap="true"/>') + "\n" + tree(leaf, "A") + "\n"
+        xml += f"  <TreeNodesModel>{model}</TreeNodesModel>\n</root>\n"
+        return read_xml(xml)
+
+    assert read('<a x="{k}"/>').tree == parse("a")
+    for private in ('<a x="{_k}"/>', '<a x="{_}"/>'):
+        with pytest.raises(TreeError, match="a private _key"):
+            read(private)
+    # a model port without a default says nothing about the value
+    assert read("<a/>", '<Action ID="a"><input_port name="x"/></Action>').tree == parse("a")
+
+
+def test_a_file_that_includes_itself_is_refused(tmp_path):
+    main = tmp_path / "main.xml"
+    main.write_text('<root BTCPP_format="4">\n  <include path="main.xml"/>\n</root>\n')
+    with pytest.raises(TreeError, match="include 'main.xml' is included twice"):
+        from_xml(main.read_text(), path=main)
+
+
+def test_read_xml_checks_the_vocabulary_and_reads_includes(tmp_path):
+    from evobt.bt import Vocabulary
+    from evobt.bt.btcpp_xml import read_xml
+    from evobt.bt.errors import UnknownLeafError
+
+    (tmp_path / "s.xml").write_text(
+        '<root BTCPP_format="4">\n  <BehaviorTree ID="S"><a/></BehaviorTree>\n</root>\n'
+    )
+    main = tmp_path / "main.xml"
+    main.write_text(
+        '<root BTCPP_format="4" main_tree_to_execute="M">\n  <include path="s.xml"/>\n'
+        '  <BehaviorTree ID="M"><SubTree ID="S"/></BehaviorTree>\n</root>\n'
+    )
+    assert read_xml(main.read_text(), path=main).tree == parse("a")
+    with pytest.raises(UnknownLeafError, match="unknown leaf 'a'"):
+        read_xml(main.read_text(), Vocabulary(actions=("b",), conditions=()), path=main)
+
+
+def test_the_main_tree_must_hold_one_root_node():
+    e = one_tree_error("<a/><b/>")
+    assert (e.line, e.column, e.message) == (
+        2,
+        3,
+        "<BehaviorTree>: must hold exactly one root node, found 2",
+    )
+
+
+def test_an_include_of_the_file_that_includes_it_is_refused_there(tmp_path):
+    (tmp_path / "s.xml").write_text(
+        '<root BTCPP_format="4">\n  <include path="main.xml"/>\n</root>\n'
+    )
+    main = tmp_path / "main.xml"
+    main.write_text('<root BTCPP_format="4">\n  <include path="s.xml"/>\n</root>\n')
+    with pytest.raises(TreeError) as info:
+        from_xml(main.read_text(), path=main)
+    e = info.value
+    assert e.source == str((tmp_path / "s.xml").resolve())
+    assert e.message == "<include>: include 'main.xml' is included twice (or includes itself)"
+
+
+def test_xml_vocabulary_reads_every_model_with_an_id_and_names_its_source():
+    from evobt.bt import Vocabulary
+    from evobt.bt.btcpp_xml import xml_vocabulary
+
+    xml = (
+        '<root BTCPP_format="4">\n  <TreeNodesModel><Action/><Condition ID="c"/>'
+        '<Action ID="a"/><Decorator ID="d"/></TreeNodesModel>\n</root>\n'
+    )
+    assert xml_vocabulary(xml) == Vocabulary(conditions=("c",), actions=("a",))
+    with pytest.raises(TreeError) as info:
+        xml_vocabulary("<root>")
+    assert info.value.source == "<xml>"
+    with pytest.raises(TreeError) as info:
+        xml_vocabulary("<root>", source="m.xml")
+    assert str(info.value) == "m.xml:1:7: malformed XML: no element found"
