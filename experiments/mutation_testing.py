@@ -75,7 +75,11 @@ CHECKPOINT_TESTS = [
 XML_TESTS = [
     "tests/bt/test_btcpp_xml.py",
     "tests/bt/test_btcpp_import.py",
+    "tests/bt/test_btcpp_import_counts.py",
+    "tests/bt/test_btcpp_import_errors.py",
+    "tests/bt/test_btcpp_import_includes.py",
     "tests/bt/test_btcpp_import_traces.py",
+    "tests/bt/test_btcpp_export_refusals.py",
     "tests/bt/test_btcpp_ports.py",
     "tests/bt/test_btcpp_traces.py",
     "tests/bt/test_formats_roundtrip.py",
