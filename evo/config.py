@@ -551,6 +551,13 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             "learner.restart_levels = true (the polishing climb trains on levels of its own), "
             "or learner.polish_steps = 0"
         )
+    if greedy and learner["polish_steps"] and not ev["validation_episodes"]:
+        raise ConfigError(
+            f"{source}: learner.polish_steps = {learner['polish_steps']} needs "
+            "evaluation.validation_episodes > 0 (the polished trees are scored on more levels "
+            "than the others: only the validation levels compare them), or "
+            "learner.polish_steps = 0"
+        )
     if greedy and learner["polish_steps"] >= cfg["generations"] and learner["polish_steps"]:
         raise ConfigError(
             f"{source}: learner.polish_steps = {learner['polish_steps']} must be smaller than "

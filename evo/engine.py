@@ -210,6 +210,13 @@ class Evolution:
         """Run (or continue) until ``generations`` generations after the initial one are done
         (default: the config's). Returns the run folder's path (None without a folder)."""
         total = self.conf.generations if generations is None else generations
+        lc = self.conf.learner
+        if lc.kind == "greedy" and lc.polish_steps and total > self.conf.generations:
+            raise ConfigError(
+                f"{total} generations: a run with learner.polish_steps = {lc.polish_steps} "
+                f"polishes in the last steps of its generations = {self.conf.generations} and "
+                "ends there (start a new run with more generations)"
+            )
         if self.folder is not None:
             self.folder.lock()  # one writer per run folder, for the life of the run
         if self.backend is None:

@@ -179,10 +179,12 @@ def bench_generation(
     of ``tasks`` (its start-up cost, ``startup_s`` = construction + first map - timed map,
     median over the rounds, is excluded from the rate), timed on a second map, and closed, so
     only one backend is alive at a time; the best round counts. The timed map is of
-    ``timed_tasks`` when given, trees that no process has met (as a GP generation's are new:
-    compiling a tree is part of its cost; this process forgets its compiled code before each
-    round, for the serial backend), else ``tasks`` again. The process backend runs with 1
-    worker and with ``workers`` (0: all cores).
+    ``timed_tasks`` when given (less those whose tree is in ``tasks``), trees that no process
+    has met (as a GP generation's are new: compiling a tree is part of its cost; this process,
+    where the serial backend evaluates, and workers that can be reached, forget their compiled
+    code before each timed map; give them the warm-up's levels, or they count as new too),
+    else ``tasks`` again; ``startup_s`` then also holds the warm-up trees' compilation. The
+    process backend runs with 1 worker and with ``workers`` (0: all cores).
 
     On a machine shared with other jobs, wall-clock speedup measures the share of the cores
     the run got as much as the backend, so CPU time is measured too (per worker, in the best
@@ -205,7 +207,13 @@ def bench_generation(
     if not tasks:
         raise ValueError("bench_generation needs at least one task")
     load_before = os.getloadavg()
-    timed = tasks if timed_tasks is None else timed_tasks
+    if timed_tasks is None:
+        timed = tasks
+    else:  # trees of the warm-up map (a config's seed trees, say) are not new
+        warm = {t.tree_text for t in tasks}
+        timed = [t for t in timed_tasks if t.tree_text not in warm]
+        if not timed:
+            raise ValueError("bench_generation: every timed task's tree is in the warm-up map")
     out: dict[str, Any] = {"tasks": len(timed)}
     m = _Measured(specs)
     for _ in range(repeats):
@@ -216,9 +224,9 @@ def bench_generation(
     serial_cpu = sum(m.cpu["serial"][1]) if "serial" in m.cpu else None
     serial_best = min(m.times["serial"]) if "serial" in m.times else None
     for label, _name, w in specs:
-        out[label] = _backend_row(label, w, len(tasks), m, serial_best, serial_cpu)
+        out[label] = _backend_row(label, w, len(timed), m, serial_best, serial_cpu)
     if serial_best is not None and n > 1 and "process" in backends:
-        ind = independent_passes(tasks, n, timed=timed_tasks)
+        ind = independent_passes(tasks, n, timed=None if timed is tasks else timed)
         ind["ceiling"] = serial_best / ind["wall_s"]
         out["independent"] = ind
     out["load_before"] = list(load_before)
@@ -276,6 +284,8 @@ def _measure_backend(
     with make_backend(name, workers=w, dask_address=dask_address) as b:
         res = b.map(tasks)  # warm: workers started, envs and layouts cached
         first = time.perf_counter() - t0
+        if timed is not tasks:  # workers that outlive a round (a running dask scheduler's)
+            b.on_workers(clear_code_cache)
         w0, p0 = _worker_cpu_s(b), time.process_time()
         t0 = time.perf_counter()
         timed_res = b.map(timed)

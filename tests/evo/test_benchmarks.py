@@ -111,11 +111,19 @@ def test_bench_generation_times_a_new_generation_with_its_code_compiled_anew(mon
     monkeypatch.setattr(kinds, "clear_code_cache", clear)
     out = B.bench_generation(tasks, workers=1, repeats=2, backends=("serial",), timed_tasks=timed)
     assert out["tasks"] == 3 and out["episodes"] == 3  # the timed generation's
+    assert out["serial"]["evals_per_s"] == pytest.approx(3 / out["serial"]["best_s"])
     texts = [t.tree_text for t in tasks]
     later = [t.tree_text for t in timed]
     assert seen == (texts + later) * 2  # each round: warm on tasks, then the timed map
-    assert cleared == [0, 5]  # the compiled code forgotten before each round
+    assert cleared == [0, 2, 5, 7]  # forgotten before each round and each timed map
     assert out["serial"]["same_results"] is True
+    # a timed tree met in the warm-up map is not timed as new
+    again = B.bench_generation(
+        tasks, workers=1, repeats=1, backends=("serial",), timed_tasks=[*tasks[:1], *timed]
+    )
+    assert again["tasks"] == 3
+    with pytest.raises(ValueError, match="every timed task's tree is in the warm-up map"):
+        B.bench_generation(tasks, workers=1, repeats=1, backends=("serial",), timed_tasks=tasks)
     # the ceiling's passes forget the compiled code before each timed pass too
     cleared.clear()
     pid, wall, cpu = B.generation._serial_pass(tasks, 0.0, timed)

@@ -1256,9 +1256,21 @@ def test_a_polished_run_resumes_like_left_alone(tmp_path, stop):
             "learner.screen_episodes = 1 must be smaller than learner.polish_episodes = 1",
         ),
         (polishing(learner__polish_episodes=0), r"learner.polish_episodes.*integer from 1"),
+        (
+            polishing(evaluation__validation_episodes=0),
+            "learner.polish_steps = 2 needs evaluation.validation_episodes > 0",
+        ),
     ],
-    ids=["without_restart_levels", "whole_run", "screen_not_smaller", "no_levels"],
+    ids=["without_restart_levels", "whole_run", "screen_not_smaller", "no_levels", "no_validation"],
 )
 def test_bad_polish_options_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
         toy_config(**over)
+
+
+def test_a_polished_run_ends_at_its_generations_and_refuses_more():
+    evo = Evolution(toy_config(**polishing(generations=3, learner__polish_steps=2)), None)
+    evo.run()
+    with pytest.raises(ConfigError, match="4 generations: a run with learner.polish_steps = 2"):
+        evo.run(4)
+    assert evo.generation == 3
