@@ -59,6 +59,11 @@ MAX_EXPORT_NODES = 100_000
 #: the ``name`` of the memory Sequence / Fallback that stands for (repeat N x) / (retry N x)
 REPEAT_MARK, RETRY_MARK = "evobt:repeat", "evobt:retry"
 MAX_NESTING = 200
+#: elements nested deeper than this are refused while parsing (a tree deeper than MAX_NESTING
+#: is refused later, at its element, with the tree's own reason)
+MAX_XML_DEPTH = 2 * MAX_NESTING
+#: files read for one import at most (each include nests the reading one level deeper)
+MAX_FILES = 100
 
 #: a leaf's attributes as written (``ID`` excluded), in document order
 Attrs = tuple[tuple[str, str], ...]
@@ -178,6 +183,8 @@ def _parse_elements(text: str, source: str) -> _Element:
 
     def start(tag: str, attrs: dict[str, str]) -> None:
         el = _Element(tag, attrs, source, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+        if len(stack) >= MAX_XML_DEPTH:
+            raise el.error(f"XML nested deeper than {MAX_XML_DEPTH} elements is not supported")
         (stack[-1].children if stack else root).append(el)
         stack.append(el)
 
@@ -262,6 +269,8 @@ class _Documents:
             raise el.error(f"include {rel!r} leaves the folder {str(self.limit)!r}")
         if target in self.seen:
             raise el.error(f"include {rel!r} is included twice (or includes itself)")
+        if len(self.seen) >= MAX_FILES:
+            raise el.error(f"include {rel!r}: more than {MAX_FILES} files in one import")
         self.seen.add(target)
         try:
             text = target.read_text(encoding="utf-8")

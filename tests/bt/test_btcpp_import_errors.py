@@ -88,7 +88,7 @@ def leaf_error(body: str, **kw) -> TreeError:
             "<Action>: invalid leaf name 'a b': expected letters, digits and _ - . : / < > = + "
             "%, not starting with a digit",
         ),
-        (  # BT.CPP looks the ID up among the registered nodes, never among the trees
+        (  # BT.CPP takes an ID that no registered node has for the tree's: a subtree
             '<Action ID="Action"/>',
             "<Action>: names a <BehaviorTree>: write <SubTree ID='Action'/> to use it (BT.CPP "
             "would not load it as a leaf)",
@@ -533,3 +533,41 @@ def test_xml_vocabulary_reads_every_model_with_an_id_and_names_its_source():
     with pytest.raises(TreeError) as info:
         xml_vocabulary("<root>", source="m.xml")
     assert str(info.value) == "m.xml:1:7: malformed XML: no element found"
+
+
+def test_xml_nested_deeper_than_400_elements_is_refused_while_parsing():
+    from evobt.bt.btcpp_import import MAX_XML_DEPTH
+
+    assert MAX_XML_DEPTH == 400
+    model = '<Action ID="a">' * 3000 + "</Action>" * 3000  # read by no tree: crashed before
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="T"><a/></BehaviorTree><TreeNodesModel>{model}'
+    e = error_of(xml + "</TreeNodesModel></root>")
+    assert (e.line, e.message) == (
+        1,
+        "<Action>: XML nested deeper than 400 elements is not supported",
+    )
+    # the 400th element is read: root, TreeNodesModel and 398 models
+    ok = '<Action ID="a">' * 398 + "</Action>" * 398
+    xml = f'<root BTCPP_format="4"><BehaviorTree ID="T"><a/></BehaviorTree><TreeNodesModel>{ok}'
+    assert from_xml(xml + "</TreeNodesModel></root>") == parse("a")
+    # a tree deeper than 200 still gets the tree's own reason, at its element
+    assert one_tree_error(nested(300)).message == (
+        "<Inverter>: trees nested deeper than 200 levels are not supported"
+    )
+
+
+def test_an_import_reads_at_most_100_files(tmp_path):
+    def chain(n):
+        for i in range(n):
+            body = f'  <include path="f{i + 1}.xml"/>' if i + 1 < n else ""
+            own = f'  <BehaviorTree ID="T{i}"><a/></BehaviorTree>'
+            (tmp_path / f"f{i}.xml").write_text(
+                f'<root BTCPP_format="4">\n{body}\n{own}\n</root>\n'
+            )
+        return tmp_path / "f0.xml"
+
+    first = chain(100)
+    assert from_xml(first.read_text(), path=first, tree_id="T0") == parse("a")
+    first = chain(101)
+    with pytest.raises(TreeError, match="include 'f100.xml': more than 100 files in one import"):
+        from_xml(first.read_text(), path=first, tree_id="T0")
