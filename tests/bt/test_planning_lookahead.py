@@ -329,3 +329,53 @@ def test_improve_reports_no_misses_as_zero_and_a_given_up_search_as_minus_one(mo
     monkeypatch.setattr(plan_search, "MAX_STATES", 2)
     got = plan_search.improve(roots, domain.actions, sorted(domain.conditions))
     assert got[0] is roots and got[1:] == (-1, -1)
+
+
+# -- the start states and the goal orders (mutation testing found these unpinned) ----------
+
+
+def test_every_start_state_is_tried_up_to_12_conditions_and_a_fixed_sample_beyond():
+    assert plan_search.FULL_FACTS == 12
+    assert plan_search._initial_states(3) == list(range(8))
+    assert plan_search._initial_states(12) == list(range(4096))
+    sample = plan_search._initial_states(20)
+    assert sample == plan_search._initial_states(20)  # seeded: the same every time
+    assert sample != plan_search._initial_states(21)[: len(sample)]  # ... by the number
+    assert sample == sorted(set(sample)) and all(0 <= s < 1 << 20 for s in sample)
+    assert 4000 < len(sample) <= plan_search.SAMPLE_STATES  # 4096 draws, a few alike
+
+
+def test_goal_orders_are_every_other_order_of_two_to_four_goals_each_resolved_anew():
+    from types import SimpleNamespace as NS
+
+    def goals(n):
+        return [NS(cond=f"g{i}", ways=[], resolved=0) for i in range(n)]
+
+    def resolve(g):
+        g.resolved += 1
+
+    def orders(raw, skip):
+        return [[g.cond for g in o] for o in plan_search._goal_orders(raw, resolve, skip)]
+
+    assert orders(goals(1), []) == []  # one goal: no other order
+    two = goals(2)
+    assert orders(two, ["g0", "g1"]) == [["g1", "g0"]]
+    assert all(g.resolved == 0 for g in two)  # copies are resolved, not the structure
+    got = list(plan_search._goal_orders(two, resolve, []))
+    assert [g.resolved for o in got for g in o] == [1, 1, 1, 1]
+    assert got[0][0] is not got[1][1]  # each order its own copy
+    four = orders(goals(4), ["g0", "g1", "g2", "g3"])
+    assert len(four) == 23 and ["g3", "g2", "g1", "g0"] in four  # every order after the skip
+    assert plan_search.MAX_GOAL_ORDERS == 4
+    assert orders(goals(5), []) == []  # 5 goals: 120 orders, not tried
+
+
+def test_each_evaluation_spends_its_states_and_the_cost_of_building_the_tree():
+    from types import SimpleNamespace as NS
+
+    ev = NS(misses=lambda states: [s for s in states if s % 2])
+    budget = plan_search._Budget(100)
+    assert budget.misses(ev, [1, 2, 3]) == [1, 3]
+    assert budget.left == 100 - 3 - plan_search.EVAL_COST
+    budget.misses(ev, [])
+    assert budget.left == 100 - 3 - 2 * plan_search.EVAL_COST
