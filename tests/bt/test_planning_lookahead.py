@@ -379,3 +379,38 @@ def test_each_evaluation_spends_its_states_and_the_cost_of_building_the_tree():
     assert budget.left == 100 - 3 - plan_search.EVAL_COST
     budget.misses(ev, [])
     assert budget.left == 100 - 3 - 2 * plan_search.EVAL_COST
+
+
+def test_reaching_the_goal_ticks_until_the_tree_stops_and_a_loop_is_a_miss():
+    from types import SimpleNamespace as NS
+
+    model, _ = _dead_end_model()  # bits: f0 1, f1 2, f2 4, goal 8
+    acts = {a.name: a for a in DEAD_ENDS}
+
+    def cond(c, *ways):
+        return NS(cond=c, ways=list(ways))
+
+    def way(action, *pres):
+        return NS(action=acts[action], pres=list(pres))
+
+    # goal <- reach_goal needs f1 <- make_f1 needs f0 (no way to f0)
+    chain_ = plan_search._Evaluator(
+        model, [cond("goal", way("reach_goal", cond("f1", way("make_f1", cond("f0")))))]
+    )
+    memo = {}
+    assert chain_.reaches(0b0001, False, memo) is True  # f0: make_f1, reach_goal, done
+    assert memo == {0b0001: True, 0b0011: True, 0b1011: True}  # each state ticked from
+    assert chain_.reaches(0b0000, False, memo) is False  # nothing brings f0
+    assert memo[0b0000] is False
+    assert chain_.reaches(0b0001, True, {}) is True
+    assert chain_.misses([0b0000, 0b0001, 0b0011, 0b1000]) == [0b0000]
+    # goal <- lose_f0, which never makes the goal: in one instant tick the way succeeds, but
+    # ticked until it stops the tree runs the same action forever
+    loop = plan_search._Evaluator(model, [cond("goal", way("lose_f0"))])
+    memo = {}
+    assert loop.reaches(0b0100, False, memo) is False
+    assert memo == {0b0100: False}
+    assert loop.reaches(0b0100, True, {}) is True
+    assert loop.misses([0b0100, 0b1000]) == [0b0100]  # a miss: both must reach the goal
+    # no goals: nothing to do, reached from everywhere
+    assert plan_search._Evaluator(model, []).reaches(0b0000, False, {}) is True
