@@ -414,3 +414,46 @@ def test_reaching_the_goal_ticks_until_the_tree_stops_and_a_loop_is_a_miss():
     assert loop.misses([0b0100, 0b1000]) == [0b0100]  # a miss: both must reach the goal
     # no goals: nothing to do, reached from everywhere
     assert plan_search._Evaluator(model, []).reaches(0b0000, False, {}) is True
+
+
+#: the domain of test_goal_order_with_pruning_fixes_a_goal_that_must_be_undone_first
+UNDO_FIRST = [
+    A("a0", ("f3", "f2"), ("f3",), ("f1", "f2")),
+    A("a1", ("f4", "f1"), ("f0", "f1"), ("f2",)),
+    A("a2", ("f4",), ("f2", "f1"), ("f0", "f3")),
+    A("a3", ("f0",), ("f4",), ("f0", "f2")),
+    A("a4", ("f3", "f4"), ("f0", "f1"), ("f2",)),
+    A("a5", ("f2",), ("f4", "f2"), ()),
+]
+
+
+def test_improve_reports_the_misses_before_and_after_and_other_orders_only_with_raw():
+    import copy
+
+    from evobt.bt import planning
+
+    def planned():
+        roots, _ = planning._planned(["f1", "f0"], UNDO_FIRST, 5, FACTS, lookahead=False)
+        return roots
+
+    domain = planning._domain(UNDO_FIRST)
+    conds = sorted(domain.conditions)
+    roots = planned()
+    model = plan_search._Model(domain.actions, conds, ["f1", "f0"])
+    good = plan_search._solvable(model, plan_search._initial_states(model.n))
+    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    before = len(plan_search._Evaluator(model, copy.deepcopy(roots)).misses(inits))
+    assert before > 0
+    # without raw, or without resolve, the edits start from the given order only
+    for raw, resolve in ((None, None), (None, lambda g: planning._resolve(g, []))):
+        got = plan_search.improve(planned(), domain.actions, conds, raw, resolve)
+        assert got[1] == before and 0 <= got[2] < before
+    # with both, the other goal orders too: the one the look-ahead keeps leaves no miss
+    raw_roots = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in ("f1", "f0")]
+    budget = [planning.MAX_NODES]
+    for r in raw_roots:
+        planning._expand_all(r, domain, 5, budget)
+    got = plan_search.improve(
+        planned(), domain.actions, conds, raw_roots, lambda g: planning._resolve(g, [])
+    )
+    assert got[1:] == (before, 0)
