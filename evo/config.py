@@ -535,16 +535,6 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             "learner.scouts > 0 (it sizes the training levels of the climbs after the scouts), "
             "or learner.climb_episodes = 0"
         )
-    if (
-        greedy
-        and learner["climb_episodes"]
-        and learner["screen_episodes"] >= learner["climb_episodes"]
-    ):
-        raise ConfigError(
-            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
-            f"than learner.climb_episodes = {learner['climb_episodes']} (or learner.climb_episodes "
-            "= 0)"
-        )
     if greedy and learner["polish_steps"] and not learner["restart_levels"]:
         raise ConfigError(
             f"{source}: learner.polish_steps = {learner['polish_steps']} needs "
@@ -564,20 +554,19 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"generations = {cfg['generations']} (the polish is the run's last steps, after a "
             "climb to start from), or 0: off"
         )
-    if (
-        greedy
-        and learner["polish_steps"]
-        and learner["screen_episodes"] >= learner["polish_episodes"]
-    ):
-        raise ConfigError(
-            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
-            f"than learner.polish_episodes = {learner['polish_episodes']}"
-        )
-    if greedy and learner["screen_episodes"] >= ev["train_episodes"] and learner["screen_episodes"]:
-        raise ConfigError(
-            f"{source}: learner.screen_episodes = {learner['screen_episodes']} must be smaller "
-            f"than evaluation.train_episodes = {ev['train_episodes']} (or 0: off)"
-        )
+    screen = learner["screen_episodes"]
+    # the screening's levels are some of the step's: fewer than every level a climb plays
+    for key, levels, used, otherwise in (
+        ("learner.climb_episodes", learner["climb_episodes"], learner["climb_episodes"],
+         " (or learner.climb_episodes = 0)"),
+        ("learner.polish_episodes", learner["polish_episodes"], learner["polish_steps"], ""),
+        ("evaluation.train_episodes", ev["train_episodes"], True, " (or 0: off)"),
+    ):  # fmt: skip
+        if greedy and screen and used and screen >= levels:
+            raise ConfigError(
+                f"{source}: learner.screen_episodes = {screen} must be smaller than {key} = "
+                f"{levels}{otherwise}"
+            )
     if greedy and learner["screen"] == "failures" and ev["seed_policy"] == "rotate":
         raise ConfigError(
             f"{source}: learner.screen = 'failures' needs evaluation.seed_policy = 'fixed' or "

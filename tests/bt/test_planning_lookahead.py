@@ -123,16 +123,19 @@ def test_the_documented_shop_example():
     assert missed(on, shop, goals, conditions) == []
 
 
+#: f0 holds; a plan reaches f1 only by breaking f0 (a3 or a2), then restores it with a1
+UNDO_FIRST = [
+    A("a0", ("f3", "f2"), ("f3",), ("f1", "f2")),
+    A("a1", ("f4", "f1"), ("f0", "f1"), ("f2",)),
+    A("a2", ("f4",), ("f2", "f1"), ("f0", "f3")),
+    A("a3", ("f0",), ("f4",), ("f0", "f2")),
+    A("a4", ("f3", "f4"), ("f0", "f1"), ("f2",)),
+    A("a5", ("f2",), ("f4", "f2"), ()),
+]
+
+
 def test_goal_order_with_pruning_fixes_a_goal_that_must_be_undone_first():
-    # f0 holds; a plan reaches f1 only by breaking f0 (a3 or a2), then restores it with a1
-    acts = [
-        A("a0", ("f3", "f2"), ("f3",), ("f1", "f2")),
-        A("a1", ("f4", "f1"), ("f0", "f1"), ("f2",)),
-        A("a2", ("f4",), ("f2", "f1"), ("f0", "f3")),
-        A("a3", ("f0",), ("f4",), ("f0", "f2")),
-        A("a4", ("f3", "f4"), ("f0", "f1"), ("f2",)),
-        A("a5", ("f2",), ("f4", "f2"), ()),
-    ]
+    acts = UNDO_FIRST
     goals = ["f1", "f0"]
     on, off = both(goals, acts, max_depth=5, conditions=FACTS)
     assert len(missed(off, acts, goals)) == 10
@@ -414,17 +417,6 @@ def test_reaching_the_goal_ticks_until_the_tree_stops_and_a_loop_is_a_miss():
     assert loop.misses([0b0100, 0b1000]) == [0b0100]  # a miss: both must reach the goal
     # no goals: nothing to do, reached from everywhere
     assert plan_search._Evaluator(model, []).reaches(0b0000, False, {}) is True
-
-
-#: the domain of test_goal_order_with_pruning_fixes_a_goal_that_must_be_undone_first
-UNDO_FIRST = [
-    A("a0", ("f3", "f2"), ("f3",), ("f1", "f2")),
-    A("a1", ("f4", "f1"), ("f0", "f1"), ("f2",)),
-    A("a2", ("f4",), ("f2", "f1"), ("f0", "f3")),
-    A("a3", ("f0",), ("f4",), ("f0", "f2")),
-    A("a4", ("f3", "f4"), ("f0", "f1"), ("f2",)),
-    A("a5", ("f2",), ("f4", "f2"), ()),
-]
 
 
 def test_improve_reports_the_misses_before_and_after_and_other_orders_only_with_raw():
