@@ -209,7 +209,8 @@ SCHEMA: dict[str, Any] = {
         "polish_steps": Key(
             int,
             0,
-            "an integer from 0 to 1000 (greedy, with restart_levels: the run's last "
+            "an integer from 0 to 1000 (greedy, with restart_levels and validation episodes: "
+            "the run's last "
             "polish_steps steps are a climb of their own from the champion alone, on "
             "polish_episodes training levels of their own, its neighbours with the rule "
             "splits and moves (refine, reorder); no restarts in it; 0: off)",
@@ -548,7 +549,7 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             "than the others: only the validation levels compare them), or "
             "learner.polish_steps = 0"
         )
-    if greedy and learner["polish_steps"] >= cfg["generations"] and learner["polish_steps"]:
+    if greedy and learner["polish_steps"] and learner["polish_steps"] >= cfg["generations"]:
         raise ConfigError(
             f"{source}: learner.polish_steps = {learner['polish_steps']} must be smaller than "
             f"generations = {cfg['generations']} (the polish is the run's last steps, after a "

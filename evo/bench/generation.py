@@ -135,7 +135,7 @@ def _serial_pass(
     while passes == 0 or time.perf_counter() - t0 < min_s:
         if timed is not None:
             clear_code_cache()
-        for t in tasks if timed is None else timed:
+        for t in timed or tasks:
             evaluate_task(t)
         passes += 1
     return os.getpid(), (time.perf_counter() - t0) / passes, (time.process_time() - c0) / passes
