@@ -449,3 +449,79 @@ def test_improve_reports_the_misses_before_and_after_and_other_orders_only_with_
         planned(), domain.actions, conds, raw_roots, lambda g: planning._resolve(g, [])
     )
     assert got[1:] == (before, 0)
+
+
+# --- the edit lists of the look-ahead's search, pinned on a small structure -----------------
+
+
+def _structure():
+    """Goals [A, B]: A by x (pres C, D; x breaks B) or by y; C by u; D has no way; B by z."""
+    from evobt.bt.planning import _Cond, _Way
+
+    x, y, u, z = A("x", ("C", "D"), ("A",), ("B",)), A("y", (), ("A",)), A("u", (), ("C",)), A("z")
+    c = _Cond("C", 1, frozenset({"A"}), [_Way(u, [])])
+    d = _Cond("D", 1, frozenset({"A"}))
+    a = _Cond("A", 0, frozenset(), [_Way(x, [c, d]), _Way(y, [])])
+    b = _Cond("B", 0, frozenset(), [_Way(z, [])])
+    return [a, b]
+
+
+def _render(conds):
+    return " ".join(
+        c.cond + "[" + ",".join(f"{w.action.name}({_render(w.pres)})" for w in c.ways) + "]"
+        for c in conds
+    )
+
+
+def _applied(goals, edits):
+    """Each edit as (kind, the structure it makes), the structure restored after each."""
+    lists = plan_search._lists(goals)
+    saved = [list(xs) for xs in lists]
+    out = []
+    for kind, apply in edits:
+        apply()
+        out.append((kind, _render(goals)))
+        plan_search._restore(lists, saved)
+    return out
+
+
+#: every single edit of _structure(), in the search's order: the goal Sequence's move (B
+#: before A would let x undo B: A keeps only y), A's alternatives moved and dropped, A's
+#: pres moved, then the subgoal insertions (a condition with ways, never into a list that
+#: holds it or under itself), in the goal Sequence never last
+EDITS = [
+    (1, "B[z()] A[y()]"),
+    (0, "A[y(),x(C[u()] D[])] B[z()]"),
+    (2, "A[y()] B[z()]"),
+    (2, "A[x(C[u()] D[])] B[z()]"),
+    (0, "A[x(D[] C[u()]),y()] B[z()]"),
+    (3, "A[x(B[z()] C[u()] D[]),y()] B[z()]"),
+    (3, "A[x(C[u()] B[z()] D[]),y()] B[z()]"),
+    (3, "A[x(C[u()] D[] B[z()]),y()] B[z()]"),
+    (3, "A[x(C[u()] D[]),y(C[u()])] B[z()]"),
+    (3, "A[x(C[u()] D[]),y(B[z()])] B[z()]"),
+    (3, "A[x(C[u(B[z()])] D[]),y()] B[z()]"),
+    (3, "A[x(C[u()] D[]),y()] B[z(A[x(C[u()] D[]),y()])]"),
+    (3, "A[x(C[u()] D[]),y()] B[z(C[u()])]"),
+    (3, "C[u()] A[x(C[u()] D[]),y()] B[z()]"),
+    (3, "A[x(C[u()] D[]),y()] C[u()] B[z()]"),
+]
+
+
+def test_the_edits_are_every_move_drop_and_subgoal_insertion_in_a_fixed_order():
+    goals = _structure()
+    before = _render(goals)
+    assert _applied(goals, plan_search._edits(goals)) == EDITS
+    assert _render(goals) == before
+    assert _applied(goals, plan_search._edits(goals, False)) == EDITS[:5]
+    assert _applied(goals, plan_search._edits(goals, True)) == EDITS[5:]
+
+
+def test_an_inserted_subgoal_is_a_copy_that_shares_the_action_models():
+    goals = _structure()
+    insert = plan_search._edits(goals, True)[-1][1]
+    insert()
+    copy_, original = goals[1], goals[0].ways[0].pres[0]
+    assert copy_.cond == original.cond == "C" and copy_ is not original
+    assert copy_.ways is not original.ways and copy_.ways[0] is not original.ways[0]
+    assert copy_.ways[0].action is original.ways[0].action
