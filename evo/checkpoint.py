@@ -101,6 +101,8 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "climb_episodes"), 0),
     (("learner", "polish_steps"), 0),
     (("learner", "polish_episodes"), 200),
+    (("learner", "polish_screen"), "screen"),
+    (("learner", "polish_screen_episodes"), 0),
 )
 
 

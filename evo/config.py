@@ -30,6 +30,9 @@ from evobt.evo.backends import BACKENDS
 from evobt.evo.operators import MUTATIONS, OFF_BY_DEFAULT
 from evobt.evo.selection import SELECTIONS
 
+#: how the greedy learner screens a step's neighbours (``learner.screen``; :mod:`evobt.evo.engine`)
+SCREENS = ("first", "failures", "contrast")
+
 
 class ConfigError(ValueError):
     """A config file or override is wrong: names the source, the key and what is expected."""
@@ -243,10 +246,28 @@ SCHEMA: dict[str, Any] = {
         "screen": Key(
             str,
             "first",
-            "'first' or 'failures' (greedy: screen on the first screen_episodes training "
-            "episodes, or each beam tree's neighbours on the episodes it scored worst on, "
-            "ranked by their gain there; 'failures' needs seed_policy 'fixed' or 'by_seed')",
-            choices=("first", "failures"),
+            "'first', 'failures' or 'contrast' (greedy: screen on the first screen_episodes "
+            "training episodes, or each beam tree's neighbours on the episodes it scored worst "
+            "on, ranked by their gain there; 'contrast': on half as many of its worst and the "
+            "first of the others, ranked by their gain on both; 'failures' and 'contrast' need "
+            "seed_policy 'fixed' or 'by_seed')",
+            choices=SCREENS,
+        ),
+        "polish_screen": Key(
+            str,
+            "screen",
+            "'screen', 'first', 'failures' or 'contrast' (greedy, with polish_steps: how the "
+            "polishing climb screens its neighbours; 'screen': as learner.screen says)",
+            choices=("screen", *SCREENS),
+        ),
+        "polish_screen_episodes": Key(
+            int,
+            0,
+            "an integer from 0 to 10000 (greedy, with polish_steps and screen_episodes: "
+            "episodes each neighbour is screened on in the polishing climb; 0: "
+            "learner.screen_episodes)",
+            minimum=0,
+            maximum=10_000,
         ),
     },
     "population": {
@@ -568,10 +589,24 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
                 f"{source}: learner.screen_episodes = {screen} must be smaller than {key} = "
                 f"{levels}{otherwise}"
             )
-    if greedy and learner["screen"] == "failures" and ev["seed_policy"] == "rotate":
+    if greedy and learner["polish_steps"] and learner["polish_screen_episodes"] and not screen:
         raise ConfigError(
-            f"{source}: learner.screen = 'failures' needs evaluation.seed_policy = 'fixed' or "
-            "'by_seed' (with 'rotate' the beam's scores are on last step's episodes)"
+            f"{source}: learner.polish_screen_episodes = {learner['polish_screen_episodes']} "
+            "needs learner.screen_episodes > 0 (screening on), or "
+            "learner.polish_screen_episodes = 0"
+        )
+    polish_screen = learner["polish_screen_episodes"]
+    if greedy and learner["polish_steps"] and polish_screen >= learner["polish_episodes"]:
+        raise ConfigError(
+            f"{source}: learner.polish_screen_episodes = {polish_screen} must be smaller than "
+            f"learner.polish_episodes = {learner['polish_episodes']} (or 0: "
+            "learner.screen_episodes)"
+        )
+    # (polish_screen needs no such check: polish_steps needs restarts, which refuse rotate)
+    if greedy and learner["screen"] in ("failures", "contrast") and ev["seed_policy"] == "rotate":
+        raise ConfigError(
+            f"{source}: learner.screen = {learner['screen']!r} needs evaluation.seed_policy = "
+            "'fixed' or 'by_seed' (with 'rotate' the beam's scores are on last step's episodes)"
         )
     if ev["dask_address"] and ev["backend"] != "dask":
         raise ConfigError(

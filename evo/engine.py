@@ -568,7 +568,7 @@ class Evolution:
         of them when screening is off or they are few); returns them with the evaluations,
         cache hits and episodes spent."""
         lc = self.conf.learner
-        if not lc.screen_episodes or len(candidates) <= lc.screen_keep:
+        if not self._screening()[1] or len(candidates) <= lc.screen_keep:
             return candidates, 0, 0, 0
         score, evals, hits, episodes = self._screen_scores(candidates, parents, beam, seeds, g)
         self.total_evaluations += evals
@@ -577,29 +577,43 @@ class Evolution:
         kept = [candidates[i] for i in sorted(order[: lc.screen_keep])]
         return kept, evals, hits, episodes
 
+    def _screening(self) -> tuple[str, int]:
+        """The screen of the step under way and its episodes per neighbour: ``learner.screen``
+        and ``screen_episodes``, or in the polishing climb ``polish_screen`` and
+        ``polish_screen_episodes`` where they are set."""
+        lc = self.conf.learner
+        if not self._polishing():
+            return lc.screen, lc.screen_episodes
+        kind = lc.screen if lc.polish_screen == "screen" else lc.polish_screen
+        return kind, lc.polish_screen_episodes or lc.screen_episodes
+
     def _screen_scores(
         self, candidates: list[Any], parents: list[int], beam: list[Any], seeds: list[int], g: int
     ) -> tuple[list[float], int, int, int]:
         """Each candidate's screening score, and the evaluations, cache hits and episodes.
 
-        ``learner.screen = "first"``: its objective (mean fitness minus parsimony) on the first
-        ``screen_episodes`` of ``seeds``. ``"failures"``: the neighbours of each beam tree
-        (``parents[i]`` indexes ``beam``) are scored on the ``screen_episodes`` training
-        episodes that tree scored worst on (ties: the earlier episode), the situations where
-        it fails, and a candidate's score is its gain over its beam tree's objective there (a
-        neighbour of two beam trees goes with the first)."""
-        lc = self.conf.learner
+        The screen and its size ``n`` are :meth:`_screening`'s. ``"first"``: its objective
+        (mean fitness minus parsimony) on the first ``n`` of ``seeds``. ``"failures"``: the
+        neighbours of each beam tree (``parents[i]`` indexes ``beam``) are scored on the ``n``
+        training episodes that tree scored worst on (ties: the earlier episode), the situations
+        where it fails, and a candidate's score is its gain over its beam tree's objective
+        there (a neighbour of two beam trees goes with the first). ``"contrast"``: the same
+        on the tree's ``n // 2`` worst episodes and the first ``n - n // 2`` of the others in
+        their order, so that an edit that fixes failures but breaks wins loses its gain."""
+        kind, n = self._screening()
         cost = self.conf.selection.parsimony
         # per beam tree: the episodes its neighbours are screened on, and the objective there
         # that their scores are taken from (0: the plain objective)
-        where: list[tuple[int, ...]] = [tuple(range(lc.screen_episodes))] * len(beam)
+        where: list[tuple[int, ...]] = [tuple(range(n))] * len(beam)
         offset = [0.0] * len(beam)
         # every beam tree's scores are on this step's seeds (rotate is refused); were one not,
         # gains and plain objectives would share a ranking: all go on the first episodes then
-        if lc.screen == "failures" and all(len(p.cases) == len(seeds) for p in beam):
+        if kind != "first" and all(len(p.cases) == len(seeds) for p in beam):
+            n_worst = n if kind == "failures" else n // 2
             for k, p in enumerate(beam):
                 worst = sorted(range(len(seeds)), key=lambda e: (p.cases[e], e))
-                where[k] = tuple(sorted(worst[: lc.screen_episodes]))
+                others = sorted(worst[n_worst:])[: n - n_worst]
+                where[k] = tuple(sorted(worst[:n_worst] + others))
                 offset[k] = sum(p.cases[e] for e in where[k]) / len(where[k]) - cost * len(p)
         groups: dict[tuple[int, ...], list[int]] = {}
         for i, k in enumerate(parents):

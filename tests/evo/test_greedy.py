@@ -246,7 +246,7 @@ def failure_screening_run(screen="failures", keep=5, parsimony=0.01):
     return evo, beam
 
 
-@pytest.mark.parametrize("screen", ["first", "failures"])
+@pytest.mark.parametrize("screen", ["first", "failures", "contrast"])
 def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
     monkeypatch, screen
 ):
@@ -275,21 +275,28 @@ def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
         {to_text(t) for t in neighbours(to_tree(p), evo.vocabulary, max_rules=6, max_conditions=3)}
         for p in beam
     )
-    assert [s for _, s in screens] == [[seeds[1], seeds[3]], [seeds[0], seeds[2]]]
+    # "contrast": each tree's worst level, then the first of the others
+    where = {"failures": [[1, 3], [0, 2]], "contrast": [[0, 3], [0, 1]]}[screen]
+    assert [s for _, s in screens] == [[seeds[e] for e in w] for w in where]
     assert set(screens[0][0]) <= first and set(screens[1][0]) <= second - first
 
 
-def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_failed():
+@pytest.mark.parametrize(
+    ("screen", "worst"),
+    [("failures", {0: [1, 3], 1: [0, 2]}), ("contrast", {0: [0, 3], 1: [0, 1]})],
+)
+def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_failed(
+    screen, worst
+):
     from evobt.evo.backends import SerialBackend
     from evobt.evo.evaluation import evaluate_trees
 
-    evo, beam = failure_screening_run(keep=4, parsimony=4.0)
+    evo, beam = failure_screening_run(screen, keep=4, parsimony=4.0)
     assert len(beam[0]) != len(beam[1])  # each tree's size counts in its gain
     evo.backend = SerialBackend()  # run() closed its own
     seeds = evo.train_seeds(1)
     candidates, parents = evo._greedy_candidates(beam)
     cost = evo.conf.selection.parsimony
-    worst = {0: [1, 3], 1: [0, 2]}
     gain = []
     for c, k in zip(candidates, parents, strict=True):
         (r,), _, _ = evaluate_trees(
@@ -304,7 +311,8 @@ def test_failure_screening_keeps_the_neighbours_that_gain_most_where_their_tree_
     assert [to_text(to_tree(c)) for c in kept] == [
         to_text(to_tree(candidates[i])) for i in sorted(top)
     ]
-    assert {parents[i] for i in top} == {1}  # the gain, not the score: the worse tree's
+    if screen == "failures":
+        assert {parents[i] for i in top} == {1}  # the gain, not the score: the worse tree's
 
 
 def test_by_seed_gives_each_run_seed_its_own_fixed_training_levels():
@@ -332,7 +340,7 @@ def test_by_seed_gives_each_run_seed_its_own_fixed_training_levels():
             },
             r"learner.screen = 'failures' needs evaluation.seed_policy = 'fixed' or 'by_seed'",
         ),
-        ({"learner__screen": "worst"}, r"learner.screen.*'first' or 'failures'"),
+        ({"learner__screen": "worst"}, r"learner.screen.*'first', 'failures' or 'contrast'"),
         (
             {"learner__kind": "greedy", "selection__mode": "nsga2"},
             r"learner.kind = 'greedy' works with selection.mode = 'single' only",
@@ -381,6 +389,8 @@ LATER_LEARNER_KEYS = [
     ("learner", "climb_episodes"),
     ("learner", "polish_steps"),
     ("learner", "polish_episodes"),
+    ("learner", "polish_screen"),
+    ("learner", "polish_screen_episodes"),
 ]
 
 
@@ -1225,9 +1235,41 @@ def test_every_episode_of_a_polished_run_is_logged_as_played(monkeypatch):
     assert sum(r["episodes"] for r in evo.logbook) == sum(played)
 
 
+def test_the_polishing_climb_screens_as_polish_screen_says_and_the_others_as_screen(
+    monkeypatch,
+):
+
+    over = polishing(
+        learner__screen="failures",
+        learner__screen_episodes=1,
+        learner__screen_keep=3,
+        learner__polish_screen="contrast",
+        learner__polish_screen_episodes=4,
+    )
+    evo = Evolution(toy_config(**over), None, progress=False)
+    screens = []
+    real = evo._screen_scores
+
+    def spy(candidates, parents, beam, seeds, g):
+        out = real(candidates, parents, beam, seeds, g)
+        screens.append((g, evo._polishing(), evo._screening(), out[1], out[3]))
+        return out
+
+    evo._screen_scores = spy
+    evo.run()
+    assert evo.polish_climb is not None
+    # every step screened; the last two (the polish) on 4 of their 5 levels, the others on 1
+    assert [s[:3] for s in screens] == [(g, False, ("failures", 1)) for g in range(1, 5)] + [
+        (g, True, ("contrast", 4)) for g in (5, 6)
+    ]
+    assert all(episodes == evals * n for _, _, (_, n), evals, episodes in screens)
+    assert {polishing for _, polishing, _, evals, _ in screens if evals} == {False, True}
+
+
 @pytest.mark.parametrize("stop", [3, 4, 5])  # before, as and after the polishing climb begins
-def test_a_polished_run_resumes_like_left_alone(tmp_path, stop):
-    cfg = toy_config(**polishing())
+@pytest.mark.parametrize("polish_screen", ["screen", "contrast"])
+def test_a_polished_run_resumes_like_left_alone(tmp_path, stop, polish_screen):
+    cfg = toy_config(**polishing(learner__polish_screen=polish_screen))
     runs = {}
     for name, generations in (("whole", None), ("part", stop)):
         runfolder.new_run_dir(cfg, tmp_path / name)
@@ -1257,11 +1299,37 @@ def test_a_polished_run_resumes_like_left_alone(tmp_path, stop):
         ),
         (polishing(learner__polish_episodes=0), r"learner.polish_episodes.*integer from 1"),
         (
+            polishing(learner__polish_screen_episodes=5, learner__screen_episodes=1),
+            "learner.polish_screen_episodes = 5 must be smaller than learner.polish_episodes = 5",
+        ),
+        (
+            polishing(learner__polish_screen_episodes=2, learner__screen_episodes=0),
+            "learner.polish_screen_episodes = 2 needs learner.screen_episodes > 0",
+        ),
+        (
+            polishing(learner__polish_screen="worst"),
+            r"learner.polish_screen.*'screen', 'first', 'failures' or 'contrast'",
+        ),
+        (
+            polishing(learner__polish_screen="contrast", evaluation__seed_policy="rotate"),
+            "learner.restarts = true needs evaluation.seed_policy = 'fixed' or",
+        ),
+        (
             polishing(evaluation__validation_episodes=0),
             "learner.polish_steps = 2 needs evaluation.validation_episodes > 0",
         ),
     ],
-    ids=["without_restart_levels", "whole_run", "screen_not_smaller", "no_levels", "no_validation"],
+    ids=[
+        "without_restart_levels",
+        "whole_run",
+        "screen_not_smaller",
+        "no_levels",
+        "polish_screen_not_smaller",
+        "polish_screen_without_screening",
+        "polish_screen_unknown",
+        "polish_screen_rotate",
+        "no_validation",
+    ],
 )
 def test_bad_polish_options_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
