@@ -184,31 +184,41 @@ class _Evaluator:
         ]
 
 
-def _breaks(c: Any) -> set[str]:
+def breaks(c: Any) -> frozenset[str]:
+    """Conditions that actions anywhere in the subtree of condition ``c`` (the planner's or
+    this module's structure: ``c.ways``, each with ``action.breaks`` and ``pres``) may
+    falsify."""
     out: set[str] = set()
     for w in c.ways:
         out.update(w.action.breaks)
         for p in w.pres:
-            out |= _breaks(p)
-    return out
+            out |= breaks(p)
+    return frozenset(out)
 
 
 def _sequence_ok(children: list[Any]) -> bool:
     """No child may falsify a condition secured by a child to its left."""
     secured: set[str] = set()
     for c in children:
-        if _breaks(c) & (secured - {c.cond}):
+        if breaks(c) & (secured - {c.cond}):
             return False
         secured.add(c.cond)
     return True
 
 
-def _prune(c: Any, falsified: str) -> None:
-    """Drop every alternative in ``c``'s subtree whose action may falsify ``falsified``."""
-    c.ways[:] = [w for w in c.ways if falsified not in w.action.breaks]
-    for w in c.ways:
+def prune(c: Any, falsified: str, emptied: list[tuple[Any, tuple[str, ...]]] | None = None) -> None:
+    """Drop, in place, every way in ``c``'s subtree whose action may falsify ``falsified``;
+    each condition that loses its last way goes to ``emptied`` (if given) with the names of
+    the actions it lost, and its subtree is left as it was."""
+    if not c.ways:
+        return
+    kept = [w for w in c.ways if falsified not in w.action.breaks]
+    if not kept and emptied is not None:
+        emptied.append((c, tuple(w.action.name for w in c.ways)))
+    c.ways[:] = kept
+    for w in kept:
         for p in w.pres:
-            _prune(p, falsified)
+            prune(p, falsified, emptied)
 
 
 def _force(children: list[Any]) -> None:
@@ -217,8 +227,8 @@ def _force(children: list[Any]) -> None:
     secured: list[str] = []
     for c in children:
         for s in secured:
-            if s != c.cond and s in _breaks(c):
-                _prune(c, s)
+            if s != c.cond and s in breaks(c):
+                prune(c, s)
         secured.append(c.cond)
 
 

@@ -246,31 +246,6 @@ def _expand_all(c: _Cond, domain: _Domain, max_depth: int, budget: list[int]) ->
             _expand_all(p, domain, max_depth, budget)
 
 
-def _breaks(c: _Cond) -> frozenset[str]:
-    """Conditions that actions anywhere in ``c``'s subtree may falsify."""
-    out: set[str] = set()
-    for w in c.ways:
-        out.update(w.action.breaks)
-        for p in w.pres:
-            out |= _breaks(p)
-    return frozenset(out)
-
-
-def _prune(c: _Cond, falsified: str, emptied: list[tuple[_Cond, tuple[str, ...]]]) -> None:
-    """Drop every way in ``c``'s subtree whose action may falsify ``falsified``."""
-    if not c.ways:
-        return
-    kept = [w for w in c.ways if falsified not in w.action.breaks]
-    dropped = tuple(w.action.name for w in c.ways if falsified in w.action.breaks)
-    c.ways = kept
-    if not kept:
-        emptied.append((c, dropped))
-        return
-    for w in kept:
-        for p in w.pres:
-            _prune(p, falsified, emptied)
-
-
 def _stable_topo(n: int, preds: list[set[int]]) -> list[int] | None:
     """Order 0..n-1 so that preds come first; smallest index first among the free ones."""
     done: set[int] = set()
@@ -308,7 +283,7 @@ def _cut_cost(child: _Cond, falsified: str) -> tuple[int, int]:
     """(conditions left without alternatives, alternatives removed) if ``child`` is pruned."""
     trial = copy.deepcopy(child)
     emptied: list[tuple[_Cond, tuple[str, ...]]] = []
-    _prune(trial, falsified, emptied)
+    plan_search.prune(trial, falsified, emptied)
     return len(emptied), _count_ways(child) - _count_ways(trial)
 
 
@@ -321,9 +296,9 @@ def _resolve_sequence(children: list[_Cond], where: str, conflicts: list[Conflic
         if fixed.ways or fixed.pending:
             continue
         for k, other in enumerate(children):
-            if k != i and fixed.cond in _breaks(other):
+            if k != i and fixed.cond in plan_search.breaks(other):
                 emptied: list[tuple[_Cond, tuple[str, ...]]] = []
-                _prune(other, fixed.cond, emptied)
+                plan_search.prune(other, fixed.cond, emptied)
                 for c, dropped in emptied:
                     conflict = Conflict(c.cond, fixed.cond, dropped, where)
                     if conflict not in conflicts:
@@ -331,7 +306,7 @@ def _resolve_sequence(children: list[_Cond], where: str, conflicts: list[Conflic
     while True:
         n = len(children)
         secured = [c.cond for c in children]
-        br = [_breaks(c) for c in children]
+        br = [plan_search.breaks(c) for c in children]
         preds = [{k for k in range(n) if k != i and secured[i] in br[k]} for i in range(n)]
         order = _stable_topo(n, preds)
         if order is not None:
@@ -349,7 +324,7 @@ def _resolve_sequence(children: list[_Cond], where: str, conflicts: list[Conflic
         edges = _cycle_edges(n, preds, done)
         k, i = min(edges, key=lambda e: (*_cut_cost(children[e[0]], secured[e[1]]), e[1] > e[0], e))
         emptied: list[tuple[_Cond, tuple[str, ...]]] = []
-        _prune(children[k], secured[i], emptied)
+        plan_search.prune(children[k], secured[i], emptied)
         for c, dropped in emptied:
             conflict = Conflict(c.cond, secured[i], dropped, where)
             if conflict not in conflicts:
