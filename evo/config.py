@@ -263,9 +263,9 @@ SCHEMA: dict[str, Any] = {
         "polish_screen_episodes": Key(
             int,
             0,
-            "an integer from 0 to 10000 (greedy, with polish_steps and screen_episodes: "
-            "episodes each neighbour is screened on in the polishing climb; 0: "
-            "learner.screen_episodes)",
+            "an integer from 0 to 10000 (greedy, with polish_steps: episodes each neighbour "
+            "is screened on in the polishing climb; 0: learner.screen_episodes, 0 there too: "
+            "no screening)",
             minimum=0,
             maximum=10_000,
         ),
@@ -576,32 +576,35 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"generations = {cfg['generations']} (the polish is the run's last steps, after a "
             "climb to start from), or 0: off"
         )
-    screen = learner["screen_episodes"]
-    # the screening's levels are some of the step's: fewer than every level a climb plays
-    for key, levels, used, otherwise in (
-        ("learner.climb_episodes", learner["climb_episodes"], learner["climb_episodes"],
-         " (or learner.climb_episodes = 0)"),
-        ("learner.polish_episodes", learner["polish_episodes"], learner["polish_steps"], ""),
-        ("evaluation.train_episodes", ev["train_episodes"], True, " (or 0: off)"),
-    ):  # fmt: skip
-        if greedy and screen and used and screen >= levels:
+    polish_screen, polish_n = learner["polish_screen"], learner["polish_screen_episodes"]
+    for key, value, default in (("polish_screen", polish_screen, "screen"),
+                                ("polish_screen_episodes", polish_n, 0)):  # fmt: skip
+        if greedy and value != default and not learner["polish_steps"]:
             raise ConfigError(
-                f"{source}: learner.screen_episodes = {screen} must be smaller than {key} = "
-                f"{levels}{otherwise}"
+                f"{source}: learner.{key} = {value!r} needs learner.polish_steps > 0 (it says "
+                f"how the polishing climb screens), or learner.{key} = {default!r}"
             )
-    if greedy and learner["polish_steps"] and learner["polish_screen_episodes"] and not screen:
+    screen = learner["screen_episodes"]
+    if greedy and polish_screen != "screen" and not (polish_n or screen):
         raise ConfigError(
-            f"{source}: learner.polish_screen_episodes = {learner['polish_screen_episodes']} "
-            "needs learner.screen_episodes > 0 (screening on), or "
-            "learner.polish_screen_episodes = 0"
+            f"{source}: learner.polish_screen = {polish_screen!r} needs "
+            "learner.polish_screen_episodes > 0 or learner.screen_episodes > 0 (screening on), "
+            "or learner.polish_screen = 'screen'"
         )
-    polish_screen = learner["polish_screen_episodes"]
-    if greedy and learner["polish_steps"] and polish_screen >= learner["polish_episodes"]:
-        raise ConfigError(
-            f"{source}: learner.polish_screen_episodes = {polish_screen} must be smaller than "
-            f"learner.polish_episodes = {learner['polish_episodes']} (or 0: "
-            "learner.screen_episodes)"
-        )
+    # the screening's levels are some of the step's: fewer than every level a climb plays
+    polish_name = "polish_screen_episodes" if polish_n else "screen_episodes"
+    for name, n, key, levels, used, otherwise in (
+        ("screen_episodes", screen, "learner.climb_episodes", learner["climb_episodes"],
+         learner["climb_episodes"], " (or learner.climb_episodes = 0)"),
+        (polish_name, polish_n or screen, "learner.polish_episodes", learner["polish_episodes"],
+         learner["polish_steps"], ""),
+        ("screen_episodes", screen, "evaluation.train_episodes", ev["train_episodes"], True,
+         " (or 0: off)"),
+    ):  # fmt: skip
+        if greedy and n and used and n >= levels:
+            raise ConfigError(
+                f"{source}: learner.{name} = {n} must be smaller than {key} = {levels}{otherwise}"
+            )
     # (polish_screen needs no such check: polish_steps needs restarts, which refuse rotate)
     if greedy and learner["screen"] in ("failures", "contrast") and ev["seed_policy"] == "rotate":
         raise ConfigError(

@@ -224,11 +224,11 @@ def test_screening_scores_every_neighbour_on_a_few_episodes_and_the_best_on_all(
     assert row["episodes"] == pytest.approx(n_neigh * 1 + 5 * 3, abs=2 * 3)
 
 
-def failure_screening_run(screen="failures", keep=5, parsimony=0.01):
+def failure_screening_run(screen="failures", keep=5, parsimony=0.01, n=2):
     """A greedy toy run after generation 0 whose two beam trees say they scored unevenly on
     the five training levels (the toy world scores a tree alike on every level)."""
     cfg = toy_config(
-        **greedy(learner__screen_episodes=2, learner__screen_keep=keep, learner__screen=screen),
+        **greedy(learner__screen_episodes=n, learner__screen_keep=keep, learner__screen=screen),
         selection__parsimony=parsimony,
         evaluation__train_episodes=5,
         evaluation__seed_policy="by_seed",
@@ -279,6 +279,27 @@ def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
     where = {"failures": [[1, 3], [0, 2]], "contrast": [[0, 3], [0, 1]]}[screen]
     assert [s for _, s in screens] == [[seeds[e] for e in w] for w in where]
     assert set(screens[0][0]) <= first and set(screens[1][0]) <= second - first
+
+
+def test_a_contrast_screen_of_odd_size_takes_the_fewer_from_the_worst(monkeypatch):
+    import evobt.evo.engine as engine
+
+    evo, beam = failure_screening_run("contrast", n=3)
+    beam[0].cases = (40.0, 35.0, 30.0, 25.0, 20.0)  # worst last: 4, then 3
+    seeds = evo.train_seeds(1)
+    screens = []
+    real = engine.evaluate_trees
+
+    def spy(trees, ep_seeds, *args):
+        if len(ep_seeds) == 3:
+            screens.append([seeds.index(s) for s in ep_seeds])
+        return real(trees, ep_seeds, *args)
+
+    monkeypatch.setattr(engine, "evaluate_trees", spy)
+    evo.run(1)
+    # 3 // 2 = 1 worst level and the first 2 others: the first tree's 4, 0 and 1; the
+    # second's 0 (its worst), 1 and 2
+    assert screens == [[0, 1, 4], [0, 1, 2]]
 
 
 @pytest.mark.parametrize(
@@ -1235,41 +1256,57 @@ def test_every_episode_of_a_polished_run_is_logged_as_played(monkeypatch):
     assert sum(r["episodes"] for r in evo.logbook) == sum(played)
 
 
+@pytest.mark.parametrize("screen_episodes", [1, 0])  # 0: only the polish screens
 def test_the_polishing_climb_screens_as_polish_screen_says_and_the_others_as_screen(
-    monkeypatch,
+    monkeypatch, screen_episodes
 ):
+    import evobt.evo.engine as engine
 
     over = polishing(
         learner__screen="failures",
-        learner__screen_episodes=1,
+        learner__screen_episodes=screen_episodes,
         learner__screen_keep=3,
         learner__polish_screen="contrast",
         learner__polish_screen_episodes=4,
     )
     evo = Evolution(toy_config(**over), None, progress=False)
-    screens = []
-    real = evo._screen_scores
+    screens, played = [], []
+    real, real_evaluate = evo._screen_scores, engine.evaluate_trees
 
     def spy(candidates, parents, beam, seeds, g):
+        if evo._polishing():  # the toy scores alike everywhere: say the last levels were worst
+            for p in beam:
+                p.cases = tuple(float(len(seeds) - e) for e in range(len(seeds)))
+        played.clear()
         out = real(candidates, parents, beam, seeds, g)
-        screens.append((g, evo._polishing(), evo._screening(), out[1], out[3]))
+        where = {tuple(seeds.index(s) for s in ep) for ep in played}
+        screens.append((g, evo._polishing(), evo._screening(), out[1], out[3], where))
         return out
 
+    def evaluating(trees, seeds, *args, **kw):
+        played.append(list(seeds))
+        return real_evaluate(trees, seeds, *args, **kw)
+
     evo._screen_scores = spy
+    monkeypatch.setattr(engine, "evaluate_trees", evaluating)
     evo.run()
     assert evo.polish_climb is not None
-    # every step screened; the last two (the polish) on 4 of their 5 levels, the others on 1
-    assert [s[:3] for s in screens] == [(g, False, ("failures", 1)) for g in range(1, 5)] + [
-        (g, True, ("contrast", 4)) for g in (5, 6)
-    ]
-    assert all(episodes == evals * n for _, _, (_, n), evals, episodes in screens)
-    assert {polishing for _, polishing, _, evals, _ in screens if evals} == {False, True}
+    # the polish (the last two steps) on 4 of their 5 levels, the 2 worst and the first 2
+    # others; the steps before on each beam tree's worst level, or not screened
+    before = [(g, False, ("failures", 1)) for g in range(1, 5)] if screen_episodes else []
+    assert [s[:3] for s in screens] == before + [(g, True, ("contrast", 4)) for g in (5, 6)]
+    assert all(episodes == evals * n for _, _, (_, n), evals, episodes, _ in screens)
+    screened = {polishing for _, polishing, _, evals, *_ in screens if evals}
+    assert screened == ({False, True} if screen_episodes else {True})
+    assert all(where <= {(0, 1, 3, 4)} for _, polishing, *_, where in screens if polishing)
+    assert any(where for _, polishing, *_, where in screens if polishing)
 
 
 @pytest.mark.parametrize("stop", [3, 4, 5])  # before, as and after the polishing climb begins
 @pytest.mark.parametrize("polish_screen", ["screen", "contrast"])
 def test_a_polished_run_resumes_like_left_alone(tmp_path, stop, polish_screen):
-    cfg = toy_config(**polishing(learner__polish_screen=polish_screen))
+    over = {"learner__screen_episodes": 1, "learner__screen_keep": 3}
+    cfg = toy_config(**polishing(learner__polish_screen=polish_screen, **over))
     runs = {}
     for name, generations in (("whole", None), ("part", stop)):
         runfolder.new_run_dir(cfg, tmp_path / name)
@@ -1303,8 +1340,16 @@ def test_a_polished_run_resumes_like_left_alone(tmp_path, stop, polish_screen):
             "learner.polish_screen_episodes = 5 must be smaller than learner.polish_episodes = 5",
         ),
         (
-            polishing(learner__polish_screen_episodes=2, learner__screen_episodes=0),
-            "learner.polish_screen_episodes = 2 needs learner.screen_episodes > 0",
+            polishing(learner__polish_screen="contrast"),
+            "learner.polish_screen = 'contrast' needs learner.polish_screen_episodes > 0 or",
+        ),
+        (
+            greedy(learner__polish_screen="contrast"),
+            "learner.polish_screen = 'contrast' needs learner.polish_steps > 0",
+        ),
+        (
+            greedy(learner__polish_screen_episodes=3),
+            "learner.polish_screen_episodes = 3 needs learner.polish_steps > 0",
         ),
         (
             polishing(learner__polish_screen="worst"),
@@ -1326,6 +1371,8 @@ def test_a_polished_run_resumes_like_left_alone(tmp_path, stop, polish_screen):
         "no_levels",
         "polish_screen_not_smaller",
         "polish_screen_without_screening",
+        "polish_screen_without_polish",
+        "polish_screen_episodes_without_polish",
         "polish_screen_unknown",
         "polish_screen_rotate",
         "no_validation",
@@ -1334,6 +1381,14 @@ def test_a_polished_run_resumes_like_left_alone(tmp_path, stop, polish_screen):
 def test_bad_polish_options_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
         toy_config(**over)
+
+
+def test_the_polish_screen_size_alone_bounds_the_polish_when_set():
+    # the other steps' screen may be as large as the polish's levels when the polish has its own
+    over = {"learner__screen_episodes": 4, "evaluation__train_episodes": 5}
+    toy_config(**polishing(learner__polish_episodes=4, learner__polish_screen_episodes=2, **over))
+    with pytest.raises(ConfigError, match="learner.screen_episodes = 4 must be smaller than lea"):
+        toy_config(**polishing(learner__polish_episodes=4, **over))
 
 
 def test_a_polished_run_ends_at_its_generations_and_refuses_more():
