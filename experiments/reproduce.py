@@ -79,6 +79,14 @@ _BEFORE_CHAMPION = ("learner.restart_from=init", "evaluation.validation_episodes
 _BEFORE_SCOUTS = ("generations=12", "learner.scouts=0")
 
 
+#: the settings of experiments/platformer.toml before its polishing step
+_BEFORE_POLISH = (
+    "learner.polish_steps=0",
+    "learner.polish_screen=screen",
+    "learner.polish_screen_episodes=0",
+)
+
+
 def _platformer_default(
     about: str,
     path: str,
@@ -87,10 +95,13 @@ def _platformer_default(
     cost: str,
     *,
     before_scouts: bool = True,
+    before_polish: bool = True,
 ) -> Reference:
     """A study of experiments/platformer.toml with ``--set`` overrides; one made before the
-    config had scouting climbs (``before_scouts``) turns them off first."""
+    config had scouting climbs (``before_scouts``) or its polishing step (``before_polish``)
+    turns them off first."""
     sets = (*_BEFORE_SCOUTS, *sets) if before_scouts else sets
+    sets = (*_BEFORE_POLISH, *sets) if before_polish else sets
     overrides = tuple(x for s in sets for x in ("--set", s))
     return Reference(
         about=about,
@@ -265,6 +276,24 @@ REFERENCES: dict[str, Reference] = {
         ("learner.polish_steps=1",),
         "about 30 min on 2 cores",
         before_scouts=False,
+    ),
+    "platformer_polish_contrast_study": _platformer_default(
+        "the platformer default: 3 scouting climbs, climbs from the champion, and an 11th "
+        "step that polishes the champion alone on 200 levels of its own, its neighbours "
+        "screened on 16 of the champion's worst levels and 16 of its others "
+        "(learner.polish_steps = 1, polish_screen = 'contrast', polish_screen_episodes = 32): "
+        "experiments/platformer.toml, 10 seeds",
+        "platformer_polish_contrast_study",
+        10,
+        (
+            "learner.polish_steps=1",
+            "learner.polish_screen=contrast",
+            "learner.polish_screen_episodes=32",
+            "name=platformer_polish_contrast_ablation",
+        ),
+        "about 75 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
     ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
