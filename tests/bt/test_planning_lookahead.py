@@ -525,3 +525,55 @@ def test_an_inserted_subgoal_is_a_copy_that_shares_the_action_models():
     assert copy_.cond == original.cond == "C" and copy_ is not original
     assert copy_.ways is not original.ways and copy_.ways[0] is not original.ways[0]
     assert copy_.ways[0].action is original.ways[0].action
+
+
+# --- the look-ahead's work budget, spent to the unit -----------------------------------------
+
+
+def _undo_first_search():
+    """The UNDO_FIRST plan as the look-ahead searches it: its evaluator, start states and
+    the states it misses."""
+    from evobt.bt import planning
+
+    roots, _ = planning._planned(["f1", "f0"], UNDO_FIRST, 5, FACTS, lookahead=False)
+    domain = planning._domain(UNDO_FIRST)
+    model = plan_search._Model(domain.actions, sorted(domain.conditions), ["f1", "f0"])
+    good = plan_search._solvable(model, plan_search._initial_states(model.n))
+    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    ev = plan_search._Evaluator(model, roots)
+    return ev, inits, ev.misses(inits)
+
+
+class _Counted(plan_search._Budget):
+    """A budget that also records each evaluation: whether on the missed states, and the
+    work spent after it."""
+
+    def __init__(self, work, missed):
+        super().__init__(work)
+        self.calls, self._missed, self._start = [], missed, work
+
+    def misses(self, ev, states):
+        out = super().misses(ev, states)
+        self.calls.append((states is self._missed, self._start - self.left))
+        return out
+
+
+def test_the_best_edit_stops_when_the_budget_is_spent_and_keeps_what_it_found():
+    ev, inits, missed = _undo_first_search()
+    assert missed
+    full = _Counted(10**9, missed)
+    best = plan_search._best_edit(ev, inits, missed, full, 1)  # the single insertions
+    # one insertion repairs a missed state: its candidate alone is also scored on every start
+    # state, and candidates come after it
+    on_all = [i for i, (on_missed, _) in enumerate(full.calls) if not on_missed]
+    assert best is not None and len(on_all) == 1 and on_all[0] + 1 < len(full.calls)
+    found, spent = on_all[0], full.calls[on_all[0]][1]
+    saved = [list(xs) for xs in plan_search._lists(ev.goals)]
+    for work, evaluations in ((spent, found + 1), (spent + 1, found + 2)):
+        budget = _Counted(work, missed)
+        assert plan_search._best_edit(ev, inits, missed, budget, 1) == best
+        assert len(budget.calls) == evaluations  # none once nothing is left, one while 1 is
+        assert [list(xs) for xs in plan_search._lists(ev.goals)] == saved  # edits undone
+    nothing = _Counted(0, missed)
+    assert plan_search._best_edit(ev, inits, missed, nothing, 1) is None
+    assert nothing.calls == []
