@@ -96,7 +96,8 @@ def evolved(
 ) -> dict[tuple[str, int], list[tuple[SuccessRate, int]]]:
     """(initial population: random or seeded, or "greedy" for the greedy learner, or
     "greedy-actions" for it from the actions alone (``init = "actions"``), "-scouts" added
-    with scouting climbs (``learner.scouts``), plus "+predictive" when the env offered the
+    with scouting climbs (``learner.scouts``), "-polish" with a polishing step
+    (``learner.polish_steps``), plus "+predictive" when the env offered the
     predictive conditions; difficulty) -> the held-out success and the generations of each
     run's best tree."""
     groups: dict[tuple[str, int], list[tuple[SuccessRate, int]]] = {}
@@ -115,6 +116,8 @@ def evolved(
                 init = "greedy-actions" if init == "actions" else "greedy"
                 if cfg["learner"].get("scouts", 0):
                     init += "-scouts"
+                if cfg["learner"].get("polish_steps", 0):
+                    init += "-polish"
             if cfg["env"].get("predictive", False):
                 init += "+predictive"
             key = (init, int(cfg["env"].get("difficulty", 2)))
@@ -134,6 +137,8 @@ LABELS = {
     "(pooled [Wilson 95 %])",
     "greedy-actions-scouts+predictive": "greedy learner from the actions, scouting climbs "
     "first, predictive (pooled [Wilson 95 %])",
+    "greedy-actions-scouts-polish+predictive": "greedy learner from the actions, scouting "
+    "climbs first, the champion polished last, predictive: the default (pooled [Wilson 95 %])",
 }
 
 
