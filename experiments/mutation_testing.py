@@ -40,6 +40,12 @@ ONLY: dict[str, list[str]] = {
         "evobt.envs.platformer.env.xǁPlatformerEnvǁfitness__mutmut_*",
         "evobt.envs.platformer.env.xǁPlatformerEnvǁ_condition_leaves__mutmut_*",
     ],
+    "fetch-fitness": [
+        "evobt.envs.fetch.env.xǁFetchEnvǁmetrics__mutmut_*",
+        "evobt.envs.fetch.env.xǁFetchEnvǁfitness__mutmut_*",
+        "evobt.envs.fetch.env.xǁFetchEnvǁ_delivered__mutmut_*",
+        "evobt.envs.fetch.env.xǁFetchEnvǁ_remaining_distance__mutmut_*",
+    ],
 }
 
 # dask's threads do not survive the fork mutmut runs each mutant in: its test hangs there
@@ -114,6 +120,7 @@ GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "sensors": (["envs/platformer/sensors.py"], ["tests/envs"], []),
     "platformer-fitness": (["envs/platformer/env.py"], ["tests/envs"], []),
     "fetch-leaves": (["envs/fetch/leaves.py"], FETCH_TESTS, []),
+    "fetch-fitness": (["envs/fetch/env.py"], FETCH_TESTS, []),
 }
 
 #: folders the tests read besides tests/ (scripts, configs, docs, the reference results)
