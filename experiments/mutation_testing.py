@@ -95,6 +95,7 @@ XML_TESTS = [
 #: the tests of the fetch env (its leaves are read by nothing else in tests/envs)
 FETCH_TESTS = [
     "tests/envs/test_fetch_env.py",
+    "tests/envs/test_fetch_fitness.py",
     "tests/envs/test_fetch_leaves.py",
     "tests/envs/test_fetch_doomed.py",
     "tests/envs/test_fetch_period_state.py",

@@ -280,7 +280,7 @@ class FetchEnv(BTEnv):
             "remaining_distance": self._remaining_distance(),
             "time": self.steps * self.dt,
             "battery_depletions": float(self.depletions),
-            "collisions": float(self.world.collisions if self.world else 0),
+            "collisions": float(self.world.collisions),
             "physics_steps": float(self.steps),
             "ticks": float(self.ticks),
             "grasped": 1.0 if self.ever_grasped else 0.0,
@@ -396,12 +396,11 @@ class FetchEnv(BTEnv):
         return -1
 
     def _remaining_distance(self) -> float:
-        held = self.world.held
+        """The distance (m) the ``required`` nearest objects still have to travel into the goal
+        area (0 for one in it, held or not)."""
         g = self.goal
         ds = sorted(
-            0.0
-            if (i != held and self._at_goal(i))
-            else max(math.hypot(self.ox[i] - g[0], self.oy[i] - g[1]) - GOAL_R, 0.0)
+            max(math.hypot(self.ox[i] - g[0], self.oy[i] - g[1]) - GOAL_R, 0.0)
             for i in range(self.n_objects)
         )
         return float(sum(ds[: self.scenario.required]))

@@ -7,6 +7,7 @@ import pytest
 from evobt.bt import parse
 from evobt.envs import run_episode
 from evobt.envs.fetch.env import DEFAULT_WEIGHTS, FetchEnv
+from evobt.envs.fetch.layout import GOAL_R
 from evobt.envs.fetch.scenarios import LECTURE_TREE
 
 #: metrics whose every term is 0 under any weights: the base each case below changes
@@ -74,6 +75,28 @@ def test_progress_and_approach_are_clamped_to_0_and_1():
     assert progress.fitness(farther) == 0.0 and approach.fitness(farther) == 0.0
     past = ZERO | {"remaining_distance": -1.0, "closest_approach": -1.0}  # never below 0 m,
     assert progress.fitness(past) == 10.0 and approach.fitness(past) == 10.0  # yet clamped
+
+
+def test_progress_under_a_metre_is_a_fraction_too():
+    short = ZERO | {"remaining_distance": 0.25, "initial_remaining_distance": 0.5}
+    assert FetchEnv(weights=_weights(progress=10.0)).fitness(short) == pytest.approx(5.0)
+
+
+def test_the_remaining_distance_is_that_of_the_required_nearest_objects_outside_the_goal():
+    env = FetchEnv(scenario="blocked")  # 2 objects, 1 required
+    env.reset(seed=2)
+    gx, gy = env.goal
+    env.ox[0], env.oy[0] = gx + 0.5 * GOAL_R, gy  # inside the goal area, off its centre
+    env.ox[1], env.oy[1] = gx, gy + GOAL_R + 1.5  # 1.5 m outside the area's edge
+    assert env._remaining_distance() == 0.0
+    env.ox[0] = gx + GOAL_R + 2.0
+    assert env._remaining_distance() == pytest.approx(1.5)
+    multi = FetchEnv(scenario="multi")  # 3 objects, all 3 required
+    multi.reset(seed=2)
+    gx, gy = multi.goal
+    for i, d in enumerate((0.0, 1.0, 2.5)):
+        multi.ox[i], multi.oy[i] = gx + GOAL_R + d, gy
+    assert multi._remaining_distance() == pytest.approx(3.5)
 
 
 def test_progress_with_nothing_left_to_carry_is_the_success():
