@@ -184,15 +184,19 @@ DASK_CHUNK_SECONDS = 0.1
 
 
 def dask_chunk_size(n_tasks: int, workers: int, task_seconds: float = 0.0) -> int:
-    """Tasks per dask chunk: enough for :data:`DASK_CHUNK_SECONDS` of work when tasks are
-    known to take ``task_seconds`` each, but at most half a worker's share (so each worker
-    gets at least two chunks and may finish at most one after the others); 1/8 of a share
-    while the task time is unknown (0); at least 1. Chunking changes only the speed, never
-    the results or their order."""
-    share_cap = max(1, n_tasks // (workers * 2))
+    """Tasks per dask chunk: when tasks are known to take ``task_seconds`` each, a small map
+    (at most 2 x :data:`DASK_CHUNK_SECONDS` of work per worker) goes as one chunk per worker,
+    since a second chunk's round trip costs more than the imbalance it saves; a larger one in
+    chunks of about :data:`DASK_CHUNK_SECONDS` of work (so at least two per worker, and a
+    worker may finish at most one after the others); 1/8 of a worker's share while the task
+    time is unknown (0); at least 1. Chunking changes only the speed, never the results or
+    their order."""
     if task_seconds <= 0.0:
         return max(1, n_tasks // (workers * 8))
-    return max(1, min(share_cap, round(DASK_CHUNK_SECONDS / task_seconds)))
+    share = -(-n_tasks // workers)
+    if share * task_seconds <= 2 * DASK_CHUNK_SECONDS:
+        return max(1, share)
+    return max(1, round(DASK_CHUNK_SECONDS / task_seconds))
 
 
 #: dask settings of the LocalCluster the dask backend starts (see :class:`DaskBackend`)

@@ -295,6 +295,22 @@ REFERENCES: dict[str, Reference] = {
         before_scouts=False,
         before_polish=False,
     ),
+    "platformer_polish2_ablation": _platformer_default(
+        "the platformer default's ablation: its last 2 steps polish the champion (the 10th "
+        "step's climb from the champion replaced by a first polishing step; "
+        "learner.polish_steps = 2), 10 seeds",
+        "platformer_polish2_ablation",
+        10,
+        (
+            "learner.polish_steps=2",
+            "learner.polish_screen=contrast",
+            "learner.polish_screen_episodes=32",
+            "name=platformer_polish2_ablation",
+        ),
+        "about 100 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",

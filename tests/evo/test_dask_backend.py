@@ -13,12 +13,18 @@ from evobt.evo.backends import (
 from evobt.evo.evaluation import EnvSpec, EvalTask
 
 
-def test_dask_chunks_amortise_the_task_cost_and_keep_two_per_worker():
+def test_dask_chunks_amortise_the_task_cost_one_per_worker_on_a_small_map():
     assert dask_chunk_size(48, 2) == 3  # unknown task cost: 1/8 of a worker's share
     assert dask_chunk_size(0, 2) == 1
     assert dask_chunk_size(1, 4, 0.001) == 1
-    # short tasks: up to DASK_CHUNK_SECONDS of work, but at most half a worker's share
-    assert dask_chunk_size(48, 2, 0.003) == 12
+    # a small map (up to 2 x DASK_CHUNK_SECONDS of work per worker): one chunk per worker
+    assert dask_chunk_size(48, 2, 0.003) == 24
+    assert dask_chunk_size(49, 2, 0.003) == 25
+    assert dask_chunk_size(10, 3, 2 * DASK_CHUNK_SECONDS / 4) == 4  # 4 each: just small
+    # a larger one: chunks of about DASK_CHUNK_SECONDS of work, at least two per worker
+    assert dask_chunk_size(10, 3, 2 * DASK_CHUNK_SECONDS / 3.9) == 2  # 4 each: just large
+    assert dask_chunk_size(400, 2, 0.003) == round(DASK_CHUNK_SECONDS / 0.003)
+    assert dask_chunk_size(140, 2, 0.003) == 33  # 70 each: 0.21 s, three chunks
     assert dask_chunk_size(10_000, 2, 0.001) == round(DASK_CHUNK_SECONDS / 0.001)
     assert dask_chunk_size(64, 2, 1.0) == 1  # long tasks: one each
 
