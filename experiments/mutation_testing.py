@@ -40,6 +40,7 @@ ONLY: dict[str, list[str]] = {
         "evobt.envs.platformer.env.xǁPlatformerEnvǁfitness__mutmut_*",
         "evobt.envs.platformer.env.xǁPlatformerEnvǁ_condition_leaves__mutmut_*",
     ],
+    "sensors-jump": ["evobt.envs.platformer.sensors.xǁSensesǁ_predict_jump__mutmut_*"],
     "fetch-fitness": [
         "evobt.envs.fetch.env.xǁFetchEnvǁmetrics__mutmut_*",
         "evobt.envs.fetch.env.xǁFetchEnvǁfitness__mutmut_*",
@@ -103,6 +104,13 @@ FETCH_TESTS = [
     "tests/envs/test_episode_metrics_pinned.py",
 ]
 
+#: the tests of the platformer's senses and its jump prediction
+JUMP_TESTS = [
+    "tests/envs/test_platformer_sensors.py",
+    "tests/envs/test_platformer_jump_prediction.py",
+    "tests/envs/test_episode_metrics_pinned.py",
+]
+
 #: the look-ahead's property tests over many generated domains (1-2 min each under load,
 #: per mutant): the group keeps its tests of one behaviour each
 NO_BULK = ["-k", "not measured_random_set and not side_effect_domains and not monotone_domains"]
@@ -119,6 +127,8 @@ GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "operators": (["evo/operators.py"], OPERATOR_TESTS, NO_DASK),
     "checkpoint": (["evo/checkpoint.py"], CHECKPOINT_TESTS, [*NO_DASK, "-k", NO_SIGNALS]),
     "sensors": (["envs/platformer/sensors.py"], ["tests/envs"], []),
+    # the jump prediction alone, on the tests that ask it (the sensors group's slowest part)
+    "sensors-jump": (["envs/platformer/sensors.py"], JUMP_TESTS, []),
     "platformer-fitness": (["envs/platformer/env.py"], ["tests/envs"], []),
     "fetch-leaves": (["envs/fetch/leaves.py"], FETCH_TESTS, []),
     "fetch-fitness": (["envs/fetch/env.py"], FETCH_TESTS, []),
