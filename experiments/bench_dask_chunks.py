@@ -12,21 +12,15 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 
 import evobt.evo.backends as backends
-from evobt.evo.bench.generation import generation_tasks, platformer_config
+from evobt.evo.bench.generation import generation_tasks, platformer_config, timed_maps
 
 
 def _median_map_s(backend: backends.Backend, warm: list, tasks: list, repeats: int) -> float:
+    """The median of ``repeats`` timed maps of ``tasks``, after a map of ``warm``."""
     backend.map(warm)
-    backend.map(tasks)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        backend.map(tasks)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    return statistics.median(timed_maps(backend, tasks, repeats))
 
 
 def per_worker(k: int):

@@ -21,27 +21,15 @@ import json
 import math
 import os
 import statistics
-import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 from evobt.evo import backends
-from evobt.evo.bench.generation import generation_tasks, platformer_config
+from evobt.evo.bench.generation import generation_tasks, platformer_config, timed_maps
 from evobt.evo.bench.report import QUICKSTART
 from evobt.evo.config import resolve
 
 ARMS = {"default": {}, "inf": {"distributed.scheduler.worker-saturation": math.inf}}
-
-
-def timed_maps(backend: backends.Backend, tasks: list, maps: int) -> list[float]:
-    """Wall seconds of ``maps`` maps of ``tasks`` on ``backend`` after one warm map."""
-    backend.map(tasks)
-    out = []
-    for _ in range(maps):
-        t0 = time.perf_counter()
-        backend.map(tasks)
-        out.append(time.perf_counter() - t0)
-    return out
 
 
 @contextmanager

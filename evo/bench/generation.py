@@ -30,6 +30,18 @@ def generation_tasks(cfg: Mapping[str, Any], seed: int | None = None) -> list[An
     return [EvalTask(evo.env_spec, k, seeds) for k in keys]
 
 
+def timed_maps(backend: Backend, tasks: list[Any], maps: int) -> list[float]:
+    """Wall seconds of ``maps`` maps of ``tasks`` on ``backend``, after one warm map (the
+    trees compiled where they run)."""
+    backend.map(tasks)
+    out = []
+    for _ in range(maps):
+        t0 = time.perf_counter()
+        backend.map(tasks)
+        out.append(time.perf_counter() - t0)
+    return out
+
+
 def copy_cfg(cfg: Mapping[str, Any]) -> dict[str, Any]:
     """A deep copy of a config (so benchmarks can resize it)."""
     import copy
