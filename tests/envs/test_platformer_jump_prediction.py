@@ -138,7 +138,8 @@ def random_state(rng: random.Random, env: PlatformerEnv) -> FakeWorld:
     return FakeWorld(
         px=px,
         py=py,
-        player=SimpleNamespace(velocity=SimpleNamespace(x=rng.uniform(-3, 11))),
+        # every speed the player reaches (walking or running either way), and a little past
+        player=SimpleNamespace(velocity=SimpleNamespace(x=rng.uniform(-w.p.run_speed, 11))),
         p=w.p,
         dt=w.dt,
         steps_per_tick=w.steps_per_tick,
