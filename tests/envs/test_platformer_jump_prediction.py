@@ -356,3 +356,49 @@ def test_jump_lands_safe_answers_as_the_plain_prediction_at_the_maps_edges(level
             senses.world = edge_state(rng, env)
             assert senses._predict_jump() == reference_prediction(senses), vars(senses.world)
         senses.world = real
+
+
+@pytest.mark.parametrize(
+    ("px", "ex", "ey", "speed", "direction", "vx"),
+    [
+        (
+            8.116959119342116,
+            11.601230331067349,
+            6.764368238464033,
+            4.150756268619978,
+            -1,
+            1.2880022422926483,
+        ),
+        (
+            6.4166394564316755,
+            7.896254902778717,
+            6.656221520171363,
+            3.39214080852174,
+            1,
+            4.763130106202931,
+        ),
+    ],
+)
+def test_an_enemy_met_at_the_apex_while_still_rising_is_a_hit_not_a_stomp(
+    px, ex, ey, speed, direction, vx
+):
+    # found by a search (a script, not committed) over jumps from the ground of level 0
+    # (difficulty 0) towards an enemy
+    # at the height of the jump's top: the player meets it with its feet above the enemy's
+    # middle but still rising (0.5 <= vy < 1.5), which counts as a stomp only once falling
+    env = PlatformerEnv(difficulty=0, predictive=True)
+    env.reset(seed=0)
+    senses = env._senses
+    w = env.world
+    enemy = SimpleNamespace(x=ex, y=ey, speed=speed, direction=direction)
+    senses.world = FakeWorld(
+        px=px,
+        py=2.45,
+        player=SimpleNamespace(velocity=SimpleNamespace(x=vx)),
+        p=w.p,
+        dt=w.dt,
+        steps_per_tick=w.steps_per_tick,
+        enemies=[enemy],
+    )
+    assert reference_prediction(senses) is False
+    assert senses._predict_jump() is False
