@@ -383,9 +383,9 @@ def test_an_enemy_met_at_the_apex_while_still_rising_is_a_hit_not_a_stomp(
     px, ex, ey, speed, direction, vx
 ):
     # found by a search (a script, not committed) over jumps from the ground of level 0
-    # (difficulty 0) towards an enemy
-    # at the height of the jump's top: the player meets it with its feet above the enemy's
-    # middle but still rising (0.5 <= vy < 1.5), which counts as a stomp only once falling
+    # (difficulty 0) towards an enemy at the height of the jump's top: the player meets it
+    # with its feet above the enemy's middle but still rising (0.5 <= vy < 1.5), which
+    # counts as a stomp only once falling
     env = PlatformerEnv(difficulty=0, predictive=True)
     env.reset(seed=0)
     senses = env._senses
