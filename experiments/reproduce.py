@@ -87,6 +87,10 @@ _BEFORE_POLISH = (
 )
 
 
+#: the polish's screen since it became the default (16 worst and 16 other levels)
+_POLISH_CONTRAST = ("learner.polish_screen=contrast", "learner.polish_screen_episodes=32")
+
+
 def _platformer_default(
     about: str,
     path: str,
@@ -285,12 +289,7 @@ REFERENCES: dict[str, Reference] = {
         "experiments/platformer.toml, 10 seeds",
         "platformer_polish_contrast_study",
         10,
-        (
-            "learner.polish_steps=1",
-            "learner.polish_screen=contrast",
-            "learner.polish_screen_episodes=32",
-            "name=platformer_polish_contrast_ablation",
-        ),
+        ("learner.polish_steps=1", *_POLISH_CONTRAST, "name=platformer_polish_contrast_ablation"),
         "about 75 min on 2 cores",
         before_scouts=False,
         before_polish=False,
@@ -301,12 +300,7 @@ REFERENCES: dict[str, Reference] = {
         "learner.polish_steps = 2), 10 seeds",
         "platformer_polish2_ablation",
         10,
-        (
-            "learner.polish_steps=2",
-            "learner.polish_screen=contrast",
-            "learner.polish_screen_episodes=32",
-            "name=platformer_polish2_ablation",
-        ),
+        ("learner.polish_steps=2", *_POLISH_CONTRAST, "name=platformer_polish2_ablation"),
         "about 100 min on 2 cores",
         before_scouts=False,
         before_polish=False,
