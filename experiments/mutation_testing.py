@@ -41,6 +41,10 @@ ONLY: dict[str, list[str]] = {
         "evobt.envs.platformer.env.xǁPlatformerEnvǁ_condition_leaves__mutmut_*",
     ],
     "sensors-jump": ["evobt.envs.platformer.sensors.xǁSensesǁ_predict_jump__mutmut_*"],
+    "plan-search-edits": [
+        "evobt.bt.plan_search.x__best_edit__mutmut_*",
+        "evobt.bt.plan_search.x__greedy__mutmut_*",
+    ],
     "fetch-fitness": [
         "evobt.envs.fetch.env.xǁFetchEnvǁmetrics__mutmut_*",
         "evobt.envs.fetch.env.xǁFetchEnvǁfitness__mutmut_*",
@@ -123,6 +127,8 @@ GROUPS: dict[str, tuple[list[str], list[str], list[str]]] = {
     "xml": (["bt/btcpp_xml.py", "bt/btcpp_import.py", "bt/btcpp_names.py"], XML_TESTS, []),
     "xml-names": (["bt/btcpp_names.py"], XML_TESTS, []),  # the xml group's third module alone
     "plan-search": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], NO_BULK),
+    # the edit search's two functions alone (the group's last survivors)
+    "plan-search-edits": (["bt/plan_search.py"], ["tests/bt/test_planning_lookahead.py"], NO_BULK),
     "evaluation": (["evo/evaluation.py", "evo/seeding.py"], ["tests/evo"], NO_DASK),
     "operators": (["evo/operators.py"], OPERATOR_TESTS, NO_DASK),
     "checkpoint": (["evo/checkpoint.py"], CHECKPOINT_TESTS, [*NO_DASK, "-k", NO_SIGNALS]),

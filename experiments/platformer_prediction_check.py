@@ -2,7 +2,8 @@
 
 Plays a tree on held-out levels; every third control period on the ground it asks the
 condition, then replays the jump in a second env restored from a snapshot (``jump_right`` held
-until 0.3 s after landing) and records whether the player survived. Prints the confusion
+in the air, then ``move_right`` until 0.3 s after landing) and records whether the player
+survived. Prints the confusion
 counts (predicted safe / unsafe x survived / died).
 
     python experiments/platformer_prediction_check.py [--tree T] [--levels N] [--difficulty D]
@@ -22,21 +23,24 @@ HERE = Path(__file__).resolve().parent
 
 
 def jump_survives(probe: PlatformerEnv, snap: tuple) -> bool:
-    """Restore ``snap`` into ``probe``, hold jump_right until 5 periods after landing."""
+    """Restore ``snap`` into ``probe``, take off with jump_right and hold it in the air, then
+    walk on (move_right: holding jump_right on the ground would jump again) until 5 periods
+    after landing; whether the player is still alive."""
     probe.restore(snap)
-    jump = probe.leaves()["jump_right"]
+    leaves = probe.leaves()
+    jump, walk = leaves["jump_right"], leaves["move_right"]
     jump()
     done = probe.advance()
     landed = None
     for k in range(60):
         if done:
             break
-        jump()
-        done = probe.advance()
-        if probe.world.on_ground and landed is None:
+        if landed is None and probe.world.on_ground:
             landed = k
         if landed is not None and k - landed >= 5:
             break
+        (jump if landed is None else walk)()
+        done = probe.advance()
     return not probe.world.dead
 
 

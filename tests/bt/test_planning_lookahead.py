@@ -577,3 +577,87 @@ def test_the_best_edit_stops_when_the_budget_is_spent_and_keeps_what_it_found():
     nothing = _Counted(0, missed)
     assert plan_search._best_edit(ev, inits, missed, nothing, 1) is None
     assert nothing.calls == []
+
+
+# --- the pair stage and the last unit of work ------------------------------------------------
+
+
+def _search(goals, acts):
+    """A domain's backward-chained plan (no look-ahead) as the look-ahead searches it: its
+    evaluator, the solvable start states and the states it misses (conditions ``FACTS``)."""
+    from evobt.bt import planning
+
+    roots, _ = planning._planned(goals, acts, 5, FACTS, lookahead=False)
+    domain = planning._domain(acts)
+    model = plan_search._Model(domain.actions, FACTS, goals)
+    good = plan_search._solvable(model, plan_search._initial_states(model.n))
+    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    ev = plan_search._Evaluator(model, roots)
+    return ev, inits, ev.misses(inits)
+
+
+#: f4's ways in the planned order a1, a2, a3 miss 2 start states; no single move, drop or
+#: insertion lowers that, the pair "a2 first, then a3 first" leaves none (found by a search
+#: over random 5-fact domains)
+PAIR = [
+    A("a0", ("f1", "f2"), ("f2", "f0"), ("f1", "f3")),
+    A("a1", ("f0",), ("f2", "f4"), ("f3", "f0")),
+    A("a2", (), ("f3", "f4"), ("f0",)),
+    A("a3", ("f0", "f1"), ("f4",), ()),
+]
+PAIR_PLANNED = "f4[a1(f0[a0(f1[] f2[a1(f0[])])]),a2(),a3(f0[] f1[])] f0[a0(f1[] f2[a1(f0[])])]"
+PAIR_REPAIRED = "f4[a3(f0[] f1[]),a2(),a1(f0[a0(f1[] f2[a1(f0[])])])] f0[a0(f1[] f2[a1(f0[])])]"
+
+
+def test_a_pair_of_edits_repairs_what_no_single_edit_does():
+    ev, inits, missing = _search(["f0", "f4"], PAIR)
+    assert _render(ev.goals) == PAIR_PLANNED and len(missing) == 2
+    for stage in (0, 1):
+        assert plan_search._best_edit(ev, inits, missing, plan_search._Budget(10**9), stage) is None
+    counted = _Counted(10**9, missing)
+    best = plan_search._best_edit(ev, inits, missing, counted, 2)
+    assert _render(ev.goals) == PAIR_PLANNED  # every candidate undone
+    # edit 1 (a2 before a1), then edit 2 of the edits of that structure (a3 to the front)
+    assert best == [1, 2]
+    singles = len(plan_search._edits(ev.goals, False))
+    assert singles == 10
+    # every first edit with every second edit of the structure it made, each on the missed
+    # states; the repairs also on every start state
+    lists = plan_search._lists(ev.goals)
+    saved = [list(xs) for xs in lists]
+    pairs = 0
+    for _, apply in plan_search._edits(ev.goals, False):
+        apply()
+        pairs += len(plan_search._edits(ev.goals, False))
+        plan_search._restore(lists, saved)
+    assert [m for m, _ in counted.calls].count(True) == pairs == 82
+    assert [m for m, _ in counted.calls].count(False) >= 1  # the repairs, on every start state
+    left = plan_search._greedy(ev, inits, missing, plan_search._Budget(10**9))
+    assert left == [] and _render(ev.goals) == PAIR_REPAIRED
+    got = plan_search.improve(_search(["f0", "f4"], PAIR)[0].goals, PAIR, FACTS)
+    assert got[1:] == (2, 0) and _render(got[0]) == PAIR_REPAIRED
+    on, off = both(["f0", "f4"], PAIR, max_depth=5, conditions=FACTS)
+    assert len(missed(off, PAIR, ["f0", "f4"])) == 4 and missed(on, PAIR, ["f0", "f4"]) == []
+
+
+#: round 1 moves a rule and misses 2 of 4 start states; in round 2 the very first edit
+#: lowers that again (found by a search over random 5-fact domains)
+TWO_ROUNDS = [
+    A("a0", (), ("f4", "f3"), ("f0",)),
+    A("a1", ("f0", "f2"), ("f0", "f3"), ()),
+    A("a2", ("f0",), ("f4", "f1"), ("f2",)),
+]
+
+
+def test_the_greedy_search_runs_another_round_while_one_unit_of_work_is_left():
+    goals = ["f1", "f0", "f3"]
+    ev, inits, missed = _search(goals, TWO_ROUNDS)
+    assert len(missed) == 4
+    unlimited = plan_search._Budget(10**9)
+    assert plan_search._best_edit(ev, inits, missed, unlimited, 0) == [4]
+    round_1 = 10**9 - unlimited.left
+    # the round spends exactly round_1: with nothing left it is the last; with one unit
+    # left, the next round still evaluates its first edit, which repairs the 2 left
+    for work, left in ((round_1, 2), (round_1 + 1, 0), (10**9, 0)):
+        ev, inits, missed = _search(goals, TWO_ROUNDS)
+        assert len(plan_search._greedy(ev, inits, missed, plan_search._Budget(work))) == left
