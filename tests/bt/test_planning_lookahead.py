@@ -661,3 +661,23 @@ def test_the_greedy_search_runs_another_round_while_one_unit_of_work_is_left():
     for work, left in ((round_1, 2), (round_1 + 1, 0), (10**9, 0)):
         ev, inits, missed = _search(goals, TWO_ROUNDS)
         assert len(plan_search._greedy(ev, inits, missed, plan_search._Budget(work))) == left
+
+
+def test_the_pair_stage_stops_when_the_budget_is_spent_and_keeps_the_pair_it_found():
+    ev, inits, missing = _search(["f0", "f4"], PAIR)
+    full = _Counted(10**9, missing)
+    assert plan_search._best_edit(ev, inits, missing, full, 2) == [1, 2]
+    # a pair that repairs is scored on every start state too; the first is the best (later
+    # ones tie), and candidates come after it
+    found = next(i for i, (on_missed, _) in enumerate(full.calls) if not on_missed)
+    assert found + 1 < len(full.calls)
+    spent = full.calls[found][1]
+    # with one unit left, one more candidate is scored in full: on every start state too
+    # when it repairs a missed one
+    one_more = found + 2 if full.calls[found + 2][0] else found + 3
+    for work, evaluations in ((spent, found + 1), (spent + 1, one_more)):
+        budget = _Counted(work, missing)
+        # spent inside the second edits' loop: it stops there, and keeps the pair
+        assert plan_search._best_edit(ev, inits, missing, budget, 2) == [1, 2]
+        assert len(budget.calls) == evaluations
+        assert _render(ev.goals) == PAIR_PLANNED
