@@ -95,3 +95,30 @@ def test_doomed_after_is_checked():
 def test_single_alternatives_are_not_wrapped():
     room = [A("open_door", post=("door_open",)), A("pass", pre=("door_open",), post=("out",))]
     assert plan("out", room, doomed_after=3) == plan("out", room)
+
+
+def test_expand_on_failure_carries_each_alternatives_own_failure_count():
+    # two counted alternatives (of f2 and of f0) whose counts differ when f1 fails; the model
+    # misses preconditions the world has (found by a search over random 5-fact domains). With
+    # one count shared by both (a bug planted by hand: the counts keyed by one id), the run
+    # gives up an alternative early and ends after 4 ticks without expanding f1
+    model = [
+        A("a0", ("f3",), ("f2",)),
+        A("a1", ("f2",), ("f3",), ("f0",)),
+        A("a2", (), ("f1",), ("f2",)),
+        A("a3", ("f1",), ("f0",), ("f1",)),
+        A("a4", ("f0",), ("f2",)),
+        A("a5", ("f0",), ("f0",)),
+    ]
+    hidden = {"a1": ("f1",), "a3": ("f2",), "a5": ("f1",)}
+    world_actions = [A(a.name, a.pre + hidden.get(a.name, ()), a.post, a.breaks) for a in model]
+    facts = [f"f{i}" for i in range(5)]
+    world = StripsWorld(world_actions, set(), conditions=facts)
+    res = expand_on_failure(
+        ["f2", "f1"], model, world.leaves(), max_ticks=200, doomed_after=2, conditions=facts
+    )
+    assert res.expanded == ("f2", "f3", "f0", "f1") and res.ticks == 6
+    assert to_text(res.tree) == (
+        "(-> (? f2 (give-up-after 2 (-> (? f3 (-> f2 a1)) a0)) "
+        "(-> (? f0 (give-up-after 2 (-> (? f1 a2) a3)) (-> f0 a5)) a4)) f1)"
+    )
