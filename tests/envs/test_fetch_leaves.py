@@ -164,3 +164,41 @@ def test_the_move_models_say_that_driving_leaves_the_other_places():
     assert models["place_object_at_goal"].breaks == ("object_in_gripper",)
     for name in ("grasp_object", "grasp_spare_object", "recharge_battery"):
         assert models[name].breaks == (), name
+
+
+class _Field:
+    """A route's field as steer reads it: its target and its cached waypoints."""
+
+    def __init__(self, tx: float, ty: float, waypoint: tuple[float, float]) -> None:
+        self.tx, self.ty = tx, ty
+        self.waypoints = {0: waypoint}
+
+
+class _Env:
+    """What steer reads of the env: the robot's position, the battery, the route."""
+
+    def __init__(self, field: _Field) -> None:
+        self.depleted = False
+        self.rx, self.ry = 0.0, 0.0
+        self._field = field
+        self._cmd = (0.0, 0.0)
+
+    def _route(self, tx, ty, radius):
+        return self._field, 0
+
+
+@pytest.mark.parametrize(
+    "waypoint, target, slowed",
+    [
+        ((0.2, 0.0), (0.2, 0.0), True),  # the waypoint is the target: the final approach
+        ((0.2, 0.0), (0.2, 1.5), False),  # a waypoint on the target's column: full speed
+        ((0.2, 0.0), (1.5, 0.0), False),  # ... on its row: full speed
+    ],
+)
+def test_steer_slows_down_only_on_the_final_approach_to_the_target(waypoint, target, slowed):
+    env = _Env(_Field(*target, waypoint))
+    assert L.steer(env, *target, 0.3, 0.1) is Status.RUNNING
+    speed = (env._cmd[0] ** 2 + env._cmd[1] ** 2) ** 0.5
+    # 0.2 m from the waypoint, 0.1 m to stop short: 2.5 * (0.2 - 0.1) = 0.25 m/s
+    assert speed == pytest.approx(0.25 if slowed else L.MAX_SPEED)
+    assert env._cmd[1] == 0.0 and env._cmd[0] > 0  # towards the waypoint
