@@ -402,3 +402,102 @@ def test_an_enemy_met_at_the_apex_while_still_rising_is_a_hit_not_a_stomp(
     )
     assert reference_prediction(senses) is False
     assert senses._predict_jump() is False
+
+
+#: a shaft 95 tiles deep over a floor 4 tiles thick (a fall that fast crosses a tile a step)
+SHAFT = "\n".join(["." * 40] * 95 + ["M" + "." * 38 + "F"] + ["#" * 40] * 4) + "\n"
+
+
+@pytest.mark.parametrize("speed", [1.0, 3.0])
+def test_a_landing_in_the_flights_last_steps_walks_on_only_to_the_windows_end(speed):
+    # a jump from 85 tiles above the floor lands after 2.35 s, within MAX_FLIGHT's last
+    # LANDING_MARGIN: the walk after the landing is cut at the end of the flight window, as in
+    # the plain prediction; one enemy placed ever further ahead, walking towards the landing
+    env = PlatformerEnv(level=SHAFT)
+    env.reset(seed=0)
+    senses = env._senses
+    real = senses.world
+    p = real.p
+    t = (p.jump_speed + math.sqrt(p.jump_speed**2 + 2 * p.gravity * 85.0)) / p.gravity
+    assert MAX_FLIGHT - LANDING_MARGIN < t < MAX_FLIGHT
+    turns = []
+    for k in range(500):
+        state = FakeWorld(
+            px=2.5,
+            py=4.0 + 85.0 + 0.5 * p.player_height,
+            player=SimpleNamespace(velocity=SimpleNamespace(x=p.walk_speed)),
+            p=p,
+            dt=real.dt,
+            steps_per_tick=real.steps_per_tick,
+            enemies=[SimpleNamespace(x=14.0 + k * 0.025, y=4.4, speed=speed, direction=-1)],
+        )
+        senses.world = state
+        expected = reference_prediction(senses)
+        assert senses._predict_jump() == expected, k
+        turns.append(expected)
+    senses.world = real
+    assert False in turns and True in turns
+
+
+#: a wall 10 tiles high right of the start: a jump there goes straight up and comes down
+WALL = "\n".join(["." * 10 + "#" + "." * 9] * 10 + ["M" + "." * 9 + "#" + "." * 8 + "F", "#" * 20])
+
+
+def test_an_enemy_walking_up_from_behind_meets_a_jump_a_wall_stops():
+    # the player stands against the wall, so its jump lands where it took off, 1.2 s of path
+    # with the walk after it; an enemy behind it walks right, placed ever closer: it meets
+    # the player in the last part of that path, seen to the same last step as the plain
+    # prediction
+    env = PlatformerEnv(level=WALL + "\n")
+    env.reset(seed=0)
+    senses = env._senses
+    real = senses.world
+    turns = []
+    for k in range(300):
+        senses.world = FakeWorld(
+            px=9.5,
+            py=1.0 + 0.5 * real.p.player_height,
+            player=SimpleNamespace(velocity=SimpleNamespace(x=0.0)),
+            p=real.p,
+            dt=real.dt,
+            steps_per_tick=real.steps_per_tick,
+            enemies=[SimpleNamespace(x=3.0 + k * 0.02, y=1.4, speed=2.0, direction=1)],
+        )
+        expected = reference_prediction(senses)
+        assert senses._predict_jump() == expected, k
+        turns.append(expected)
+    senses.world = real
+    assert False in turns and True in turns
+
+
+#: a platform 4 tiles above the floor: a full jump's feet top out inside it (4.81 tiles up)
+OVERHANG = "\n".join(
+    ["." * 40] * 3 + ["#" * 40] + ["." * 40] * 3 + ["M" + "." * 38 + "F", "#" * 40]
+)
+
+
+@pytest.mark.parametrize("speed", [1.0, 2.5])
+def test_a_jump_topping_out_inside_a_platform_lands_there_only_once_falling(speed):
+    # the prediction has no ceilings: the jump rises through the platform above and, its
+    # feet inside it at the top, lands on it once falling (not while still rising, vy < 1);
+    # an enemy on the platform walks towards that landing, placed ever further ahead
+    env = PlatformerEnv(level=OVERHANG + "\n")
+    env.reset(seed=0)
+    senses = env._senses
+    real = senses.world
+    turns = []
+    for k in range(400):
+        senses.world = FakeWorld(
+            px=2.5,
+            py=1.0 + 0.5 * real.p.player_height,
+            player=SimpleNamespace(velocity=SimpleNamespace(x=real.p.walk_speed)),
+            p=real.p,
+            dt=real.dt,
+            steps_per_tick=real.steps_per_tick,
+            enemies=[SimpleNamespace(x=4.0 + k * 0.02, y=6.4, speed=speed, direction=-1)],
+        )
+        expected = reference_prediction(senses)
+        assert senses._predict_jump() == expected, k
+        turns.append(expected)
+    senses.world = real
+    assert False in turns and True in turns
