@@ -681,3 +681,114 @@ def test_the_pair_stage_stops_when_the_budget_is_spent_and_keeps_the_pair_it_fou
         assert plan_search._best_edit(ev, inits, missing, budget, 2) == [1, 2]
         assert len(budget.calls) == evaluations
         assert _render(ev.goals) == PAIR_PLANNED
+
+
+def test_a_plan_the_ticks_reach_but_one_instant_tick_does_not_is_a_miss():
+    # C by x, which needs P and Q; q (for Q) breaks P. Ticked with RUNNING actions the tree
+    # gets P, then Q, then P again, then C; in one tick with SUCCESS actions it gets P and Q
+    # and finds P gone when x is checked: a miss (the tree relies on its actions' timing)
+    from evobt.bt.planning import _Cond, _Way
+
+    x, p, q = A("x", ("P", "Q"), ("C",)), A("p", (), ("P",)), A("q", (), ("Q",), ("P",))
+    goal = _Cond(
+        "C",
+        0,
+        frozenset(),
+        [
+            _Way(
+                x,
+                [
+                    _Cond("P", 1, frozenset({"C"}), [_Way(p, [])]),
+                    _Cond("Q", 1, frozenset({"C"}), [_Way(q, [])]),
+                ],
+            )
+        ],
+    )
+    model = plan_search._Model([x, p, q], ["C", "P", "Q"], ["C"])
+    ev = plan_search._Evaluator(model, [goal])
+    assert ev.reaches(0, False, {}) is True
+    assert ev.reaches(0, True, {}) is False
+    assert ev.misses([0]) == [0]
+    assert ev.misses([model.mask(["P", "Q"])]) == []  # x at once, either way
+
+
+def test_improve_tries_the_next_goal_order_while_one_unit_of_work_is_left(monkeypatch):
+    import copy
+
+    from evobt.bt import planning
+
+    domain = planning._domain(UNDO_FIRST)
+    conds = sorted(domain.conditions)
+    roots, _ = planning._planned(["f1", "f0"], UNDO_FIRST, 5, FACTS, lookahead=False)
+    raw = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in ("f1", "f0")]
+    for r in raw:
+        planning._expand_all(r, domain, 5, [planning.MAX_NODES])
+
+    def resolve(g):
+        planning._resolve(g, [])
+
+    # the work the given order's search spends, replayed as improve runs it
+    model = plan_search._Model(domain.actions, conds, ["f1", "f0"])
+    good = plan_search._solvable(model, plan_search._initial_states(model.n))
+    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    ev = plan_search._Evaluator(model, copy.deepcopy(roots))
+    before = len(ev.misses(inits))
+    budget = plan_search._Budget(10**9)
+    first = len(plan_search._greedy(ev, inits, budget.misses(ev, inits), budget))
+    spent = 10**9 - budget.left
+    assert 0 < first < before
+    # with nothing left after it, the given order's result; with one unit, the next order,
+    # which leaves no miss
+    for work, left in ((spent, first), (spent + 1, 0)):
+        monkeypatch.setattr(plan_search, "MAX_WORK", work)
+        got = plan_search.improve(
+            copy.deepcopy(roots), domain.actions, conds, copy.deepcopy(raw), resolve
+        )
+        assert got[1:] == (before, left)
+
+
+#: two goal orders whose searches end with as many misses left (found by a search over
+#: random 5-fact domains)
+TIE = [
+    A("a0", ("f0",), ("f1", "f4"), ("f3", "f0")),
+    A("a1", ("f3",), ("f0",), ("f4", "f1")),
+    A("a2", ("f4",), ("f2",), ("f0",)),
+    A("a3", ("f2", "f0"), ("f1", "f0"), ()),
+]
+
+
+def test_of_the_starts_that_leave_fewest_misses_improve_keeps_the_first():
+
+    from evobt.bt import planning
+
+    goals = ["f2", "f1", "f4"]
+    domain = planning._domain(TIE)
+    conds = sorted(domain.conditions)
+
+    def fresh():
+        roots, _ = planning._planned(goals, TIE, 5, FACTS, lookahead=False)
+        raw = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in goals]
+        for r in raw:
+            planning._expand_all(r, domain, 5, [planning.MAX_NODES])
+        return roots, raw
+
+    def resolve(g):
+        planning._resolve(g, [])
+
+    # every start's search, replayed as improve runs them (one budget for all)
+    roots, raw = fresh()
+    model = plan_search._Model(domain.actions, conds, goals)
+    good = plan_search._solvable(model, plan_search._initial_states(model.n))
+    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    budget = plan_search._Budget(plan_search.MAX_WORK)
+    ends = []
+    for start in [roots, *plan_search._goal_orders(raw, resolve, goals)]:
+        ev = plan_search._Evaluator(model, start)
+        left = plan_search._greedy(ev, inits, budget.misses(ev, inits), budget)
+        ends.append((len(left), _render(start)))
+    fewest = min(n for n, _ in ends)
+    tied = [text for n, text in ends if n == fewest]
+    assert fewest > 0 and len(tied) >= 2 and tied[0] != tied[-1]
+    roots, raw = fresh()
+    got = plan_search.improve(roots, domain.actions, conds, raw, resolve)
+    assert got[2] == fewest and _render(got[0]) == tied[0]
