@@ -6,13 +6,13 @@ ended, and for a death, how its last flight began.
 
 TARGET is a run folder (its best tree in its config's env) or a tree file or text, played
 in the default config's env (difficulty 2, ``field = 3``, ``predictive = true``; ``--env-opt``
-changes an option). The levels are the held-out ones (``env.seeds("test", ...)``) from level
+changes an option; the hand-written ``experiments/platformer_predictive.bt`` needs
+``--env-opt field=5``). The levels are the held-out ones (``env.seeds("test", ...)``) from level
 ``skip + 1`` on. Each failure is one of: fell into a pit, met an enemy, stalled (no tile of
 progress for ``stall_time``), out of time. A death in the air, or within ``RECENT_TICKS``
-control periods (0.33 s, about ``jump_lands_safe``'s margin after landing) of a landing, is
-put down to that flight: a jump, split by what ``jump_lands_safe`` said on the ground just
-before (with ``predictive = true``), or a walk off an edge. Any other death is "on the
-ground".
+control periods (0.33 s; ``jump_lands_safe`` looks 0.3 s past a landing) of a landing, is put
+down to that flight: a jump, split by what ``jump_lands_safe`` said on the ground just before
+(with ``predictive = true``), or a walk off an edge. Any other death is "on the ground".
 """
 
 from __future__ import annotations
@@ -24,10 +24,13 @@ import sys
 from pathlib import Path
 
 from evobt.bt import Node
+from evobt.bt.errors import TreeError
 from evobt.envs.base import BTEnv
 from evobt.envs.episode import run_episode
 from evobt.evo.analysis.replay import load_target
 from evobt.evo.cli.common import parse_kv
+from evobt.evo.config import ConfigError
+from evobt.evo.inputs import UserError
 
 DEFAULT_ENV = {"difficulty": 2, "field": 3, "predictive": True}  #: experiments/platformer.toml's
 #: a death at most this many control periods (0.33 s) after a landing is the flight's
@@ -44,21 +47,28 @@ def _env_and_tree(target: str, options: dict[str, object]) -> tuple[BTEnv, Node]
     return found.env, found.tree
 
 
-def failures(env: BTEnv, tree: Node, seeds: list[int]) -> tuple[collections.Counter, list[dict]]:
+#: per control period: (on the ground, what jump_lands_safe said there or None, vertical speed)
+State = tuple[bool, bool | None, float]
+
+
+def failures(
+    env: BTEnv, tree: Node, seeds: list[int]
+) -> tuple[collections.Counter[str], list[dict[str, object]]]:
     """(counts by kind, one record per failed level) of ``tree`` on levels ``seeds``."""
     leaves = env.leaves()
     predictive = "jump_lands_safe" in leaves
-    counts: collections.Counter = collections.Counter()
-    records = []
+    counts: collections.Counter[str] = collections.Counter()
+    records: list[dict[str, object]] = []
     for seed in seeds:
-        hist: list[tuple[bool, bool | None, float]] = []
+        hist: list[State] = []
 
-        def record(e, _runner, hist=hist):
+        def record(e: BTEnv, hist: list[State] = hist) -> None:
             w = e.world
             safe = leaves["jump_lands_safe"]() if predictive and w.on_ground else None
             hist.append((w.on_ground, safe, w.player.velocity.y))
 
-        run_episode(env, tree, seed, on_tick=record)
+        # the state before the first tick too: a jump on the first tick has its take-off
+        run_episode(env, tree, seed, on_reset=record, on_tick=lambda e, _r: record(e))
         w = env.world
         if w.completed:
             counts["finished"] += 1
@@ -76,11 +86,14 @@ def failures(env: BTEnv, tree: Node, seeds: list[int]) -> tuple[collections.Coun
     return counts, records
 
 
-def _last_flight(hist: list[tuple[bool, bool | None, float]]) -> str:
-    """How the flight before the episode's last tick began: 'after a jump it called safe',
-    'after a jump it called unsafe', 'after a jump' (no prediction), 'walked off an edge',
-    or 'on the ground' (no flight ended within RECENT_TICKS of the end)."""
+def _last_flight(hist: list[State]) -> str:
+    """How the flight the episode ended in, or ended within RECENT_TICKS of, began: 'after a
+    jump it called safe', 'after a jump it called unsafe', 'after a jump' (no prediction),
+    'walked off an edge' (left the ground without upward speed; a jump a ceiling stops at once
+    counts here too), 'in the air since the start'; else 'on the ground'."""
     i = len(hist) - 1
+    if i < 0:
+        return "on the ground"
     if hist[i][0]:  # on the ground at the end: did a flight end just before?
         while i >= 0 and hist[i][0]:
             i -= 1
@@ -88,8 +101,8 @@ def _last_flight(hist: list[tuple[bool, bool | None, float]]) -> str:
             return "on the ground"
     while i >= 0 and not hist[i][0]:
         i -= 1
-    if i < 0 or i + 1 >= len(hist):
-        return "on the ground"
+    if i < 0:
+        return "in the air since the start"
     if hist[i + 1][2] <= 0.0:  # left the ground without a jump's upward speed
         return "walked off an edge"
     safe = hist[i][1]
@@ -98,15 +111,25 @@ def _last_flight(hist: list[tuple[bool, bool | None, float]]) -> str:
     return "after a jump it called safe" if safe else "after a jump it called unsafe"
 
 
+def _count(text: str) -> int:
+    n = int(text)
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"{text}: must be an integer >= 0")
+    return n
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("target", help="a run folder, a tree file or a tree's text")
-    ap.add_argument("--episodes", type=int, default=500, help="held-out levels played")
-    ap.add_argument("--skip", type=int, default=0, help="held-out levels skipped first")
+    ap.add_argument("--episodes", type=_count, default=500, help="held-out levels played")
+    ap.add_argument("--skip", type=_count, default=0, help="held-out levels skipped first")
     ap.add_argument("--env-opt", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--json", action="store_true", help="print the counts and records as JSON")
     args = ap.parse_args(argv)
-    env, tree = _env_and_tree(args.target, parse_kv(args.env_opt, "--env-opt"))
+    try:
+        env, tree = _env_and_tree(args.target, parse_kv(args.env_opt, "--env-opt"))
+    except (UserError, TreeError, ConfigError, FileNotFoundError, ValueError) as e:
+        ap.error(str(e))
     seeds = env.seeds("test", args.skip + args.episodes)[args.skip :]
     counts, records = failures(env, tree, seeds)
     if args.json:

@@ -2,8 +2,8 @@
 
 Plays a tree on held-out levels; every third control period on the ground it asks the
 condition, then replays the jump in a second env restored from a snapshot (``jump_right`` held
-in the air, then ``move_right`` until 0.3 s after landing) and records whether the player
-survived. Prints the confusion
+in the air, then ``move_right`` for 5 control periods, 0.33 s, after landing) and records
+whether the player survived. Prints the confusion
 counts (predicted safe / unsafe x survived / died).
 
     python experiments/platformer_prediction_check.py [--tree T] [--levels N] [--difficulty D]

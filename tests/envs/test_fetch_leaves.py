@@ -190,15 +190,15 @@ class _Env:
 @pytest.mark.parametrize(
     "waypoint, target, slowed",
     [
-        ((0.2, 0.0), (0.2, 0.0), True),  # the waypoint is the target: the final approach
-        ((0.2, 0.0), (0.2, 1.5), False),  # a waypoint on the target's column: full speed
-        ((0.2, 0.0), (1.5, 0.0), False),  # ... on its row: full speed
+        ((0.5, 0.0), (0.5, 0.0), True),  # the waypoint is the target: the final approach
+        ((0.5, 0.0), (0.5, 1.5), False),  # a waypoint on the target's column: full speed
+        ((0.5, 0.0), (1.5, 0.0), False),  # ... on its row: full speed
     ],
 )
 def test_steer_slows_down_only_on_the_final_approach_to_the_target(waypoint, target, slowed):
     env = _Env(_Field(*target, waypoint))
     assert L.steer(env, *target, 0.3, 0.1) is Status.RUNNING
     speed = (env._cmd[0] ** 2 + env._cmd[1] ** 2) ** 0.5
-    # 0.2 m from the waypoint, 0.1 m to stop short: 2.5 * (0.2 - 0.1) = 0.25 m/s
-    assert speed == pytest.approx(0.25 if slowed else L.MAX_SPEED)
+    # 0.5 m from the waypoint, 0.1 m to stop short: 2.5 * (0.5 - 0.1) = 1.0 m/s
+    assert speed == pytest.approx(1.0 if slowed else L.MAX_SPEED)
     assert env._cmd[1] == 0.0 and env._cmd[0] > 0  # towards the waypoint

@@ -404,7 +404,8 @@ def test_an_enemy_met_at_the_apex_while_still_rising_is_a_hit_not_a_stomp(
     assert senses._predict_jump() is False
 
 
-#: a shaft 95 tiles deep over a floor 4 tiles thick (a fall that fast crosses a tile a step)
+#: a shaft 95 tiles deep over a floor 4 tiles thick (a fall that fast crosses more than a
+#: tile a step)
 SHAFT = "\n".join(["." * 40] * 95 + ["M" + "." * 38 + "F"] + ["#" * 40] * 4) + "\n"
 
 
@@ -439,7 +440,7 @@ def test_a_landing_in_the_flights_last_steps_walks_on_only_to_the_windows_end(sp
     assert False in turns and True in turns
 
 
-#: a wall 10 tiles high right of the start: a jump there goes straight up and comes down
+#: a wall 11 tiles high right of the start: a jump there goes straight up and comes down
 WALL = "\n".join(["." * 10 + "#" + "." * 9] * 10 + ["M" + "." * 9 + "#" + "." * 8 + "F", "#" * 20])
 
 

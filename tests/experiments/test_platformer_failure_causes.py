@@ -34,6 +34,7 @@ def ticks(*spec):
         # landed, died later on the ground: not the flight's
         (ticks((G, False, 0.0), (A, None, 9.0), *[(G, True, 0.0)] * 6), "on the ground"),
         (ticks(*[(G, True, 0.0)] * 4), "on the ground"),
+        (ticks((A, None, -1.0), (A, None, -4.0)), "in the air since the start"),
     ],
 )
 def test_a_death_is_put_down_to_the_flight_it_ended_or_to_the_ground(hist, how):
@@ -52,3 +53,17 @@ def test_every_held_out_level_is_counted_once_and_a_walker_never_jumps():
     for r in records:
         assert r["kind"] in kinds[1:]
         assert (r["flight"] != "") == (r["kind"] in ("fell into a pit", "met an enemy"))
+
+
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (["/no/such/run"], "no such file"),
+        (["move_right", "--episodes", "-3"], "must be an integer >= 0"),
+        (["move_right", "--env-opt", "nosuch=1"], "unknown platformer option"),
+    ],
+)
+def test_bad_input_is_a_one_line_error_not_a_traceback(argv, says, capsys):
+    with pytest.raises(SystemExit) as e:
+        load().main(argv)
+    assert e.value.code == 2 and says in capsys.readouterr().err
