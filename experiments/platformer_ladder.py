@@ -42,6 +42,14 @@ def _agent_episodes(args: tuple[int, list[int], LookaheadOptions]) -> list[tuple
     return [(s, agent.run_episode(s).metrics["completed"] >= 0.5) for s in seeds]
 
 
+def median_text(m: float) -> str:
+    """A median of success rates on 100 levels: two decimals, three when it falls between two
+    (the median of an even number of runs), never rounded to the next hundredth (0.895 is not
+    0.90)."""
+    text = f"{m:.3f}"
+    return text[:-1] if text.endswith("0") else text
+
+
 def ceiling(
     difficulty: int, episodes: int, workers: int, options: LookaheadOptions, cache: Path
 ) -> dict:
@@ -203,7 +211,9 @@ def main(argv: list[str] | None = None) -> int:
             both = pooled(rates)
             med = median(r.rate for r in rates)
             runs_word = "run" if len(rates) == 1 else "runs"
-            row.append(f"{both.text()}; median {med:.2f}, {len(rates)} {runs_word} × {gens} gen.")
+            row.append(
+                f"{both.text()}; median {median_text(med)}, {len(rates)} {runs_word} × {gens} gen."
+            )
             entry["evolved"][label] = [{**r.__dict__, "generations": g} for r, g in runs]
         rows.append(row)
         data.append(entry)
