@@ -156,10 +156,24 @@ def test_leaf_errors_name_the_leaf_on_both_paths(trace):
         make({"c0": lambda: S, "a0": 3})
     running = make({"c0": lambda: R, "a0": lambda: S})
     with pytest.raises(
-        ConditionRunningError, match=r"condition 'c0' returned RUNNING.*SUCCESS/FAILURE"
+        ConditionRunningError,
+        match=r"^condition 'c0' returned RUNNING; conditions must return SUCCESS/FAILURE "
+        r"\(or True/False\)$",
     ):
         running.tick()
     for bad in ({"c0": lambda: None, "a0": lambda: S}, {"c0": lambda: S, "a0": lambda: "go"}):
         name = "c0" if bad["c0"]() is None else "a0"
         with pytest.raises(LeafResultError, match=f"leaf '{name}' returned"):
             make(bad).tick()
+
+
+def test_a_failure_count_is_set_only_on_a_give_up_after_node():
+    runner = Runner(
+        parse("(? (give-up-after 2 (-> c0 a0)) a0)"),
+        {"c0": lambda: F, "a0": lambda: S},
+        conditions=["c0"],
+    )
+    runner.set_failure_count(1, 1)
+    assert runner.failure_counts == {1: 1}
+    with pytest.raises(KeyError, match="node 2 is not a give-up-after node"):
+        runner.set_failure_count(2, 1)
