@@ -1,0 +1,32 @@
+"""experiments/bench_dask_roundtrip.py: one task per worker per map, the median round trip,
+and efficiency as work over round trip."""
+
+from .scripts import load_script
+
+
+class _Client:
+    """A client whose maps take a fixed 10 ms beyond their work, run in this process."""
+
+    def __init__(self) -> None:
+        self.maps: list[list[float]] = []
+
+    def map(self, fn, args, pure=True):
+        assert pure is False  # identical tasks must each run
+        self.maps.append(list(args))
+        return [fn(a) for a in args]
+
+    def gather(self, results):
+        return results
+
+
+def test_each_map_is_one_task_per_worker_and_efficiency_is_work_over_round_trip():
+    mod = load_script("bench_dask_roundtrip")
+    client = _Client()
+    rt = mod.round_trip(client, 3, 0.002, rounds=4)
+    assert client.maps == [[0.002] * 3] * 4
+    assert 0.002 <= rt < 0.5  # the tasks run one after another here
+    client = _Client()
+    table = mod.rows(client, 2, rounds=1)
+    assert [w for w, _, _ in table] == list(mod.WORK)
+    for work, rt, eff in table:
+        assert rt >= 2 * work and (eff == 0.0 if work == 0 else abs(eff - work / rt) < 1e-12)
