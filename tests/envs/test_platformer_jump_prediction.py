@@ -404,6 +404,41 @@ def test_an_enemy_met_at_the_apex_while_still_rising_is_a_hit_not_a_stomp(
     assert senses._predict_jump() is False
 
 
+def scan_enemy(level: str, px: float, py: float, vx: float, enemy_at) -> list[bool]:
+    """On ``level``, the player at (px, py) with speed ``vx``; the prediction asked with each
+    of the enemies ``enemy_at(k)`` gives (k = 0, 1, ...) until it gives None: each answer
+    checked against the plain prediction; the answers in order."""
+    env = PlatformerEnv(level=level)
+    env.reset(seed=0)
+    senses = env._senses
+    real = senses.world
+    answers = []
+    k = 0
+    while (enemy := enemy_at(k)) is not None:
+        senses.world = FakeWorld(
+            px=px,
+            py=py,
+            player=SimpleNamespace(velocity=SimpleNamespace(x=vx)),
+            p=real.p,
+            dt=real.dt,
+            steps_per_tick=real.steps_per_tick,
+            enemies=[enemy],
+        )
+        expected = reference_prediction(senses)
+        assert senses._predict_jump() == expected, k
+        answers.append(expected)
+        k += 1
+    senses.world = real
+    return answers
+
+
+def enemies(n: int, x0: float, dx: float, y: float, speed: float, direction: int):
+    """``enemy_at`` for :func:`scan_enemy`: ``n`` enemies placed from ``x0`` on, ``dx`` apart."""
+    return lambda k: (
+        SimpleNamespace(x=x0 + k * dx, y=y, speed=speed, direction=direction) if k < n else None
+    )
+
+
 #: a shaft 95 tiles deep over a floor 4 tiles thick (a fall that fast crosses more than a
 #: tile a step)
 SHAFT = "\n".join(["." * 40] * 95 + ["M" + "." * 38 + "F"] + ["#" * 40] * 4) + "\n"
@@ -414,30 +449,12 @@ def test_a_landing_in_the_flights_last_steps_walks_on_only_to_the_windows_end(sp
     # a jump from 85 tiles above the floor lands after 2.35 s, within MAX_FLIGHT's last
     # LANDING_MARGIN: the walk after the landing is cut at the end of the flight window, as in
     # the plain prediction; one enemy placed ever further ahead, walking towards the landing
-    env = PlatformerEnv(level=SHAFT)
-    env.reset(seed=0)
-    senses = env._senses
-    real = senses.world
-    p = real.p
+    p = PlatformerEnv().params
     t = (p.jump_speed + math.sqrt(p.jump_speed**2 + 2 * p.gravity * 85.0)) / p.gravity
     assert MAX_FLIGHT - LANDING_MARGIN < t < MAX_FLIGHT
-    turns = []
-    for k in range(500):
-        state = FakeWorld(
-            px=2.5,
-            py=4.0 + 85.0 + 0.5 * p.player_height,
-            player=SimpleNamespace(velocity=SimpleNamespace(x=p.walk_speed)),
-            p=p,
-            dt=real.dt,
-            steps_per_tick=real.steps_per_tick,
-            enemies=[SimpleNamespace(x=14.0 + k * 0.025, y=4.4, speed=speed, direction=-1)],
-        )
-        senses.world = state
-        expected = reference_prediction(senses)
-        assert senses._predict_jump() == expected, k
-        turns.append(expected)
-    senses.world = real
-    assert False in turns and True in turns
+    py = 4.0 + 85.0 + 0.5 * p.player_height
+    answers = scan_enemy(SHAFT, 2.5, py, p.walk_speed, enemies(500, 14.0, 0.025, 4.4, speed, -1))
+    assert False in answers and True in answers
 
 
 #: a wall 11 tiles high right of the start: a jump there goes straight up and comes down
@@ -449,26 +466,9 @@ def test_an_enemy_walking_up_from_behind_meets_a_jump_a_wall_stops():
     # with the walk after it; an enemy behind it walks right, placed ever closer: it meets
     # the player in the last part of that path, seen to the same last step as the plain
     # prediction
-    env = PlatformerEnv(level=WALL + "\n")
-    env.reset(seed=0)
-    senses = env._senses
-    real = senses.world
-    turns = []
-    for k in range(300):
-        senses.world = FakeWorld(
-            px=9.5,
-            py=1.0 + 0.5 * real.p.player_height,
-            player=SimpleNamespace(velocity=SimpleNamespace(x=0.0)),
-            p=real.p,
-            dt=real.dt,
-            steps_per_tick=real.steps_per_tick,
-            enemies=[SimpleNamespace(x=3.0 + k * 0.02, y=1.4, speed=2.0, direction=1)],
-        )
-        expected = reference_prediction(senses)
-        assert senses._predict_jump() == expected, k
-        turns.append(expected)
-    senses.world = real
-    assert False in turns and True in turns
+    py = 1.0 + 0.5 * PlatformerEnv().params.player_height
+    answers = scan_enemy(WALL + "\n", 9.5, py, 0.0, enemies(300, 3.0, 0.02, 1.4, 2.0, 1))
+    assert False in answers and True in answers
 
 
 #: a platform 4 tiles above the floor: a full jump's feet top out inside it (4.81 tiles up)
@@ -482,23 +482,9 @@ def test_a_jump_topping_out_inside_a_platform_lands_there_only_once_falling(spee
     # the prediction has no ceilings: the jump rises through the platform above and, its
     # feet inside it at the top, lands on it once falling (not while still rising, vy < 1);
     # an enemy on the platform walks towards that landing, placed ever further ahead
-    env = PlatformerEnv(level=OVERHANG + "\n")
-    env.reset(seed=0)
-    senses = env._senses
-    real = senses.world
-    turns = []
-    for k in range(400):
-        senses.world = FakeWorld(
-            px=2.5,
-            py=1.0 + 0.5 * real.p.player_height,
-            player=SimpleNamespace(velocity=SimpleNamespace(x=real.p.walk_speed)),
-            p=real.p,
-            dt=real.dt,
-            steps_per_tick=real.steps_per_tick,
-            enemies=[SimpleNamespace(x=4.0 + k * 0.02, y=6.4, speed=speed, direction=-1)],
-        )
-        expected = reference_prediction(senses)
-        assert senses._predict_jump() == expected, k
-        turns.append(expected)
-    senses.world = real
-    assert False in turns and True in turns
+    p = PlatformerEnv().params
+    py = 1.0 + 0.5 * p.player_height
+    answers = scan_enemy(
+        OVERHANG + "\n", 2.5, py, p.walk_speed, enemies(400, 4.0, 0.02, 6.4, speed, -1)
+    )
+    assert False in answers and True in answers
