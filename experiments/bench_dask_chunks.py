@@ -1,7 +1,8 @@
 """The dask backend's chunking on a small map, side by side in one process: the bench's
-platformer generation (48 random trees x 3 episodes, about 0.1 s of work per worker) mapped
-on one LocalCluster with 1, 2 and 4 chunks per worker, and with the backend's own rule
-(:func:`evobt.evo.backends.dask_chunk_size`), against the serial time. Each map is timed
+platformer generation (48 random trees, 46 distinct, x 3 episodes: about 0.12 s of serial
+work, 0.06 s per worker) mapped on one LocalCluster with 1, 2 and 4 chunks per worker, and
+with the backend's own rule (:func:`evobt.evo.backends.dask_chunk_size`), against the serial
+time. Each map is timed
 after two warm-up maps (the trees compiled everywhere: a lower bound on a generation's cost,
 unlike ``evobt bench``, which times new trees); the median of ``--repeats`` maps counts.
 

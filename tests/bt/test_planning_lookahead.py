@@ -533,15 +533,7 @@ def test_an_inserted_subgoal_is_a_copy_that_shares_the_action_models():
 def _undo_first_search():
     """The UNDO_FIRST plan as the look-ahead searches it: its evaluator, start states and
     the states it misses."""
-    from evobt.bt import planning
-
-    roots, _ = planning._planned(["f1", "f0"], UNDO_FIRST, 5, FACTS, lookahead=False)
-    domain = planning._domain(UNDO_FIRST)
-    model = plan_search._Model(domain.actions, sorted(domain.conditions), ["f1", "f0"])
-    good = plan_search._solvable(model, plan_search._initial_states(model.n))
-    inits = [s for s in plan_search._initial_states(model.n) if s in good]
-    ev = plan_search._Evaluator(model, roots)
-    return ev, inits, ev.misses(inits)
+    return _search(["f1", "f0"], UNDO_FIRST)
 
 
 class _Counted(plan_search._Budget):
@@ -594,6 +586,18 @@ def _search(goals, acts):
     inits = [s for s in plan_search._initial_states(model.n) if s in good]
     ev = plan_search._Evaluator(model, roots)
     return ev, inits, ev.misses(inits)
+
+
+def _raw(goals, acts):
+    """The domain's goal structure before conflict resolution, as the planner hands it to
+    the look-ahead (``raw``), and the resolution ``improve`` applies to each goal order."""
+    from evobt.bt import planning
+
+    domain = planning._domain(acts)
+    raw = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in goals]
+    for r in raw:
+        planning._expand_all(r, domain, 5, [planning.MAX_NODES])
+    return raw, lambda g: planning._resolve(g, [])
 
 
 #: f4's ways in the planned order a1, a2, a3 miss 2 start states; no single move, drop or
@@ -713,26 +717,12 @@ def test_a_plan_the_ticks_reach_but_one_instant_tick_does_not_is_a_miss():
 
 
 def test_improve_tries_the_next_goal_order_while_one_unit_of_work_is_left(monkeypatch):
-    import copy
-
     from evobt.bt import planning
 
-    domain = planning._domain(UNDO_FIRST)
-    conds = sorted(domain.conditions)
-    roots, _ = planning._planned(["f1", "f0"], UNDO_FIRST, 5, FACTS, lookahead=False)
-    raw = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in ("f1", "f0")]
-    for r in raw:
-        planning._expand_all(r, domain, 5, [planning.MAX_NODES])
-
-    def resolve(g):
-        planning._resolve(g, [])
-
+    actions = planning._domain(UNDO_FIRST).actions
     # the work the given order's search spends, replayed as improve runs it
-    model = plan_search._Model(domain.actions, conds, ["f1", "f0"])
-    good = plan_search._solvable(model, plan_search._initial_states(model.n))
-    inits = [s for s in plan_search._initial_states(model.n) if s in good]
-    ev = plan_search._Evaluator(model, copy.deepcopy(roots))
-    before = len(ev.misses(inits))
+    ev, inits, missed = _search(["f1", "f0"], UNDO_FIRST)
+    before = len(missed)
     budget = plan_search._Budget(10**9)
     first = len(plan_search._greedy(ev, inits, budget.misses(ev, inits), budget))
     spent = 10**9 - budget.left
@@ -741,9 +731,8 @@ def test_improve_tries_the_next_goal_order_while_one_unit_of_work_is_left(monkey
     # which leaves no miss
     for work, left in ((spent, first), (spent + 1, 0)):
         monkeypatch.setattr(plan_search, "MAX_WORK", work)
-        got = plan_search.improve(
-            copy.deepcopy(roots), domain.actions, conds, copy.deepcopy(raw), resolve
-        )
+        roots = _search(["f1", "f0"], UNDO_FIRST)[0].goals
+        got = plan_search.improve(roots, actions, FACTS, *_raw(["f1", "f0"], UNDO_FIRST))
         assert got[1:] == (before, left)
 
 
@@ -758,37 +747,21 @@ TIE = [
 
 
 def test_of_the_starts_that_leave_fewest_misses_improve_keeps_the_first():
-
     from evobt.bt import planning
 
     goals = ["f2", "f1", "f4"]
-    domain = planning._domain(TIE)
-    conds = sorted(domain.conditions)
-
-    def fresh():
-        roots, _ = planning._planned(goals, TIE, 5, FACTS, lookahead=False)
-        raw = [planning._new_cond(g, 1, frozenset(), domain, 5) for g in goals]
-        for r in raw:
-            planning._expand_all(r, domain, 5, [planning.MAX_NODES])
-        return roots, raw
-
-    def resolve(g):
-        planning._resolve(g, [])
-
     # every start's search, replayed as improve runs them (one budget for all)
-    roots, raw = fresh()
-    model = plan_search._Model(domain.actions, conds, goals)
-    good = plan_search._solvable(model, plan_search._initial_states(model.n))
-    inits = [s for s in plan_search._initial_states(model.n) if s in good]
+    ev, inits, _ = _search(goals, TIE)
+    raw, resolve = _raw(goals, TIE)
     budget = plan_search._Budget(plan_search.MAX_WORK)
     ends = []
-    for start in [roots, *plan_search._goal_orders(raw, resolve, goals)]:
-        ev = plan_search._Evaluator(model, start)
+    for start in [ev.goals, *plan_search._goal_orders(raw, resolve, goals)]:
+        ev = plan_search._Evaluator(ev.model, start)
         left = plan_search._greedy(ev, inits, budget.misses(ev, inits), budget)
         ends.append((len(left), _render(start)))
     fewest = min(n for n, _ in ends)
     tied = [text for n, text in ends if n == fewest]
     assert fewest > 0 and len(tied) >= 2 and tied[0] != tied[-1]
-    roots, raw = fresh()
-    got = plan_search.improve(roots, domain.actions, conds, raw, resolve)
+    roots = _search(goals, TIE)[0].goals
+    got = plan_search.improve(roots, planning._domain(TIE).actions, FACTS, *_raw(goals, TIE))
     assert got[2] == fewest and _render(got[0]) == tied[0]
