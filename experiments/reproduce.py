@@ -305,6 +305,20 @@ REFERENCES: dict[str, Reference] = {
         before_scouts=False,
         before_polish=False,
     ),
+    "platformer_vc10_ablation": _platformer_default(
+        "the platformer default's ablation: the 10 best distinct trees of each step scored "
+        "on the validation levels instead of 3 (evaluation.validation_candidates = 10), "
+        "10 seeds",
+        "platformer_vc10_ablation",
+        10,
+        (
+            "evaluation.validation_candidates=10",
+            "name=platformer_vc10_ablation",
+        ),
+        "about 75 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
