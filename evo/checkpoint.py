@@ -103,6 +103,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "polish_episodes"), 200),
     (("learner", "polish_screen"), "screen"),
     (("learner", "polish_screen_episodes"), 0),
+    (("learner", "scout_beam"), 0),
 )
 
 

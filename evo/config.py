@@ -201,6 +201,14 @@ SCHEMA: dict[str, Any] = {
             minimum=1,
             maximum=1000,
         ),
+        "scout_beam": Key(
+            int,
+            0,
+            "an integer from 0 to 1000 (greedy, with scouts: the behaviours each step of a "
+            "scouting climb grows, instead of beam; 0: beam)",
+            minimum=0,
+            maximum=1000,
+        ),
         "climb_episodes": Key(
             int,
             0,
@@ -556,6 +564,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.climb_episodes = {learner['climb_episodes']} needs "
             "learner.scouts > 0 (it sizes the training levels of the climbs after the scouts), "
             "or learner.climb_episodes = 0"
+        )
+    if greedy and learner["scout_beam"] and not learner["scouts"]:
+        raise ConfigError(
+            f"{source}: learner.scout_beam = {learner['scout_beam']} needs learner.scouts > 0 "
+            "(it sets the beam of the scouting climbs), or learner.scout_beam = 0"
         )
     if greedy and learner["polish_steps"] and not learner["restart_levels"]:
         raise ConfigError(

@@ -407,7 +407,7 @@ class Evolution:
         g = self.generation + 1
         lc = self.conf.learner
         polishing = self._polishing()
-        width = 1 if polishing else lc.beam
+        width = 1 if polishing else self._beam_width()
         if lc.beam_on == "validation":
             beam, e0, h0 = self._validation_beam(width)
         else:
@@ -485,6 +485,14 @@ class Evolution:
     def _champion_tree(self) -> Node:
         """The champion so far; without validation episodes, the hall of fame's best."""
         return parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
+
+    def _beam_width(self) -> int:
+        """The behaviours the step under way grows: ``learner.scout_beam`` in a scouting
+        climb where it is set, else ``learner.beam``."""
+        lc = self.conf.learner
+        if lc.scout_beam and self._climb() < lc.scouts:
+            return lc.scout_beam
+        return lc.beam
 
     def _polishing(self) -> bool:
         """Whether the climb under way polishes the champion (``learner.polish_steps``): one

@@ -412,6 +412,7 @@ LATER_LEARNER_KEYS = [
     ("learner", "polish_episodes"),
     ("learner", "polish_screen"),
     ("learner", "polish_screen_episodes"),
+    ("learner", "scout_beam"),
 ]
 
 
@@ -993,6 +994,30 @@ def test_a_run_with_scouts_resumes_like_left_alone(tmp_path):
     assert_resumes_like_left_alone(tmp_path, scouting(), climbs=3)
 
 
+def test_scouts_grow_scout_beam_behaviours_and_the_climbs_after_them_beam():
+    conf = scouting(learner__scout_beam=1, learner__beam=2)
+    evo = Evolution(toy_config(**conf), None, progress=False)
+    widths = []
+    candidates = evo._greedy_candidates
+
+    def spy(beam):
+        widths.append((evo._climb(), len(beam)))
+        return candidates(beam)
+
+    evo._greedy_candidates = spy
+    evo.run(6)
+    assert [w for c, w in widths if c < 2] == [1, 1, 1, 1]  # 2 scouts of 2 steps
+    assert {w for c, w in widths if c >= 2} == {2}
+    # the same run with scout_beam = 0 grows 2 behaviours in the scouts too
+    plain = Evolution(toy_config(**scouting(learner__beam=2)), None, progress=False)
+    plain.run(6)
+    assert plain.total_evaluations > evo.total_evaluations
+
+
+def test_a_run_with_a_scout_beam_resumes_like_left_alone(tmp_path):
+    assert_resumes_like_left_alone(tmp_path, scouting(learner__scout_beam=1), climbs=3)
+
+
 @pytest.mark.parametrize(
     ("over", "message"),
     [
@@ -1003,8 +1028,20 @@ def test_a_run_with_scouts_resumes_like_left_alone(tmp_path):
         ),
         (scouting(learner__scouts=-1), r"learner.scouts.*integer from 0 to 1000"),
         (scouting(learner__scout_steps=0), r"learner.scout_steps.*integer from 1 to 1000"),
+        (
+            scouting(learner__scouts=0, learner__scout_beam=1),
+            r"learner.scout_beam = 1 needs learner.scouts > 0 .*or learner.scout_beam = 0",
+        ),
+        (scouting(learner__scout_beam=-1), r"learner.scout_beam.*integer from 0 to 1000"),
     ],
-    ids=["without_restarts", "without_restart_levels", "negative", "no_steps"],
+    ids=[
+        "without_restarts",
+        "without_restart_levels",
+        "negative",
+        "no_steps",
+        "scout_beam_without_scouts",
+        "negative_scout_beam",
+    ],
 )
 def test_bad_scouts_name_the_key_and_what_they_need(over, message):
     with pytest.raises(ConfigError, match=message):
