@@ -319,6 +319,22 @@ REFERENCES: dict[str, Reference] = {
         before_scouts=False,
         before_polish=False,
     ),
+    "platformer_scouts6_beam1_pilot": _platformer_default(
+        "a pilot of the platformer default with 6 scouting climbs that grow 1 behaviour a "
+        "step (learner.scouts = 6, scout_beam = 1; 20 steps), seeds 6-10",
+        "platformer_scouts6_beam1_pilot",
+        5,
+        (
+            "seed=6",
+            "generations=20",
+            "learner.scouts=6",
+            "learner.scout_beam=1",
+            "name=platformer_scouts6_beam1_pilot",
+        ),
+        "about 35 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
