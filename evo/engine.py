@@ -407,7 +407,7 @@ class Evolution:
         g = self.generation + 1
         lc = self.conf.learner
         polishing = self._polishing()
-        width = 1 if polishing else self._beam_width()
+        width = self._beam_width()
         if lc.beam_on == "validation":
             beam, e0, h0 = self._validation_beam(width)
         else:
@@ -487,9 +487,11 @@ class Evolution:
         return parse(self.champion[0]) if self.champion is not None else to_tree(self.hof[0])
 
     def _beam_width(self) -> int:
-        """The behaviours the step under way grows: ``learner.scout_beam`` in a scouting
-        climb where it is set, else ``learner.beam``."""
+        """The behaviours the step under way grows: 1 in the polishing climb,
+        ``learner.scout_beam`` in a scouting climb where it is set, else ``learner.beam``."""
         lc = self.conf.learner
+        if self._polishing():
+            return 1
         if lc.scout_beam and self._climb() < lc.scouts:
             return lc.scout_beam
         return lc.beam
