@@ -104,6 +104,7 @@ _LATER_KEYS: tuple[tuple[tuple[str, ...], Any], ...] = (
     (("learner", "polish_screen"), "screen"),
     (("learner", "polish_screen_episodes"), 0),
     (("learner", "scout_beam"), 0),
+    (("learner", "swap"), "off"),
 )
 
 

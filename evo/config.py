@@ -138,6 +138,13 @@ SCHEMA: dict[str, Any] = {
             False,
             "true or false (greedy: also move a rule to another place in the list)",
         ),
+        "swap": Key(
+            str,
+            "off",
+            "'off', 'scouts' or 'all' (greedy: also replace one literal of a rule by another, "
+            "in the scouting climbs' steps or in every step)",
+            choices=("off", "scouts", "all"),
+        ),
         "max_conditions": Key(
             int, 3, "an integer from 1 to 3 (greedy: literals per rule)", minimum=1, maximum=3
         ),
@@ -564,6 +571,11 @@ def check_consistency(cfg: Mapping[str, Any], source: str) -> None:
             f"{source}: learner.climb_episodes = {learner['climb_episodes']} needs "
             "learner.scouts > 0 (it sizes the training levels of the climbs after the scouts), "
             "or learner.climb_episodes = 0"
+        )
+    if greedy and learner["swap"] == "scouts" and not learner["scouts"]:
+        raise ConfigError(
+            f"{source}: learner.swap = 'scouts' needs learner.scouts > 0 (it offers the swaps "
+            "in the scouting climbs), or learner.swap = 'all' or 'off'"
         )
     if greedy and learner["scout_beam"] and not learner["scouts"]:
         raise ConfigError(

@@ -540,7 +540,8 @@ class Evolution:
     def _greedy_candidates(self, beam: list[Any]) -> tuple[list[Any], list[int]]:
         """Every neighbour of the beam's trees, once, not a beam tree, within the limits; and
         for each, the index of the beam tree it is a neighbour of (the first one). In the
-        polishing climb (:meth:`_polishing`), with the rule splits and moves."""
+        polishing climb (:meth:`_polishing`), with the rule splits and moves; with the swaps
+        where ``learner.swap`` says."""
         lc = self.conf.learner
         # the neighbours' flat form: genomes nest Fallbacks of more than four children
         seen = {to_text(join(*split(to_tree(p)))) for p in beam}
@@ -558,6 +559,7 @@ class Evolution:
                 last_rule=lc.last_rule,
                 refine=refine,
                 reorder=lc.reorder or polishing,
+                swap=lc.swap == "all" or (lc.swap == "scouts" and not after_scouts),
                 max_conditions=lc.max_conditions,
                 inverter=self.var.inverter,
             ):

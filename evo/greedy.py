@@ -19,7 +19,11 @@ tries every tree one edit away (:func:`neighbours`):
   first (the guard alone) scores worse;
 * with ``reorder``, a rule moved to another place in the list (order decides which rule
   answers a situation that several match: "walk on where the jump would not land" helps only
-  in front of the rule that jumps at every obstacle). These come last.
+  in front of the rule that jumps at every obstacle);
+* with ``swap``, one literal of a rule replaced by another, its negation included
+  (``(-> on_ground shoot)`` becomes
+  ``(-> obstacle_in_cell_7 shoot)``): the right response to the wrong situation is two edits
+  away without it, and the first of them, the rule's removal, scores worse. These come last.
 
 The engine (:mod:`evobt.evo.engine`) keeps the ``beam`` best trees of each step and tries all
 their neighbours in the next, so a first choice that only looks best (a standing jump
@@ -93,6 +97,7 @@ def _edits(
     last_rule: bool,
     refine: bool = False,
     reorder: bool = False,
+    swap: bool = False,
 ) -> Iterator[Node]:
     rules, default = split(tree)
     signs = (False, True) if inverter else (False,)
@@ -135,6 +140,30 @@ def _edits(
             for j in range(len(rules)):
                 if j != i:
                     yield join((*rest[:j], rule, *rest[j:]), default)
+    if swap:
+        yield from _swaps(rules, default, vocabulary, literals)
+
+
+def _swaps(
+    rules: tuple[Node, ...],
+    default: Node,
+    vocabulary: Vocabulary,
+    literals: list[tuple[str, bool]],
+) -> Iterator[Node]:
+    """Each rule with one of its literals replaced by another: its negation, or a literal of
+    a condition the rule does not test."""
+    for i, rule in enumerate(rules):
+        parts = rule_parts(rule, vocabulary)
+        if parts is None:
+            continue
+        lits, action = parts
+        before, after = rules[:i], rules[i + 1 :]
+        for j in range(len(lits)):
+            others = {c for k, (c, _neg) in enumerate(lits) if k != j}
+            for lit in literals:
+                if lit != lits[j] and lit[0] not in others:
+                    swapped = (*lits[:j], lit, *lits[j + 1 :])
+                    yield join((*before, make_rule(swapped, action), *after), default)
 
 
 def _refinements(
@@ -178,17 +207,18 @@ def neighbours(
     last_rule: bool = False,
     refine: bool = False,
     reorder: bool = False,
+    swap: bool = False,
 ) -> list[Node]:
     """Every tree one edit away from ``tree`` (module docstring), each once, in a fixed order
     (rule insertions first), without ``tree`` itself. ``max_rules`` bounds the rules in front
     of the default, ``max_conditions`` the literals of a rule; ``inverter`` offers ``(not c)``;
     ``last_rule`` also inserts each new rule just before the default (an "otherwise, if");
-    ``refine`` adds the rule splits, then ``reorder`` the moves of a rule to another place
-    (last in the order)."""
+    ``refine`` adds the rule splits, then ``reorder`` the moves of a rule to another place,
+    then ``swap`` the replacements of one literal of a rule (last in the order)."""
     seen = {to_text(tree)}
     out = []
     for t in _edits(
-        tree, vocabulary, max_rules, max_conditions, inverter, last_rule, refine, reorder
+        tree, vocabulary, max_rules, max_conditions, inverter, last_rule, refine, reorder, swap
     ):
         text = to_text(t)
         if text not in seen:

@@ -146,6 +146,91 @@ def test_reorder_moves_each_rule_to_every_other_place_and_adds_only_those_at_the
     )
 
 
+def test_swap_replaces_each_literal_of_a_rule_by_every_other_and_adds_only_those_at_the_end():
+    tree = parse("(? (-> c1 (not c2) a1) (-> c3 a2) a2)")
+    plain = texts(neighbours(tree, VOCAB, max_rules=2, max_conditions=3))
+    swapped = texts(neighbours(tree, VOCAB, max_rules=2, max_conditions=3, swap=True))
+    assert swapped[: len(plain)] == plain  # the other edits first, in their order
+    assert swapped[len(plain) :] == [
+        "(? (-> (not c1) (not c2) a1) (-> c3 a2) a2)",  # c1: its negation, or c3 either way
+        "(? (-> c3 (not c2) a1) (-> c3 a2) a2)",
+        "(? (-> (not c3) (not c2) a1) (-> c3 a2) a2)",
+        "(? (-> c1 c2 a1) (-> c3 a2) a2)",  # (not c2): c2, or c3 either way
+        "(? (-> c1 c3 a1) (-> c3 a2) a2)",
+        "(? (-> c1 (not c3) a1) (-> c3 a2) a2)",
+        "(? (-> c1 (not c2) a1) (-> c1 a2) a2)",  # c3: every other literal
+        "(? (-> c1 (not c2) a1) (-> (not c1) a2) a2)",
+        "(? (-> c1 (not c2) a1) (-> c2 a2) a2)",
+        "(? (-> c1 (not c2) a1) (-> (not c2) a2) a2)",
+        "(? (-> c1 (not c2) a1) (-> (not c3) a2) a2)",
+    ]
+    bare = parse("(? a1 a2)")  # a rule without literals has none to swap
+    assert texts(neighbours(bare, VOCAB, max_rules=2, max_conditions=3, swap=True)) == texts(
+        neighbours(bare, VOCAB, max_rules=2, max_conditions=3)
+    )
+
+
+@settings(max_examples=60, deadline=None)
+@given(decision_list)
+def test_a_swap_keeps_the_rules_their_actions_and_the_count_of_their_literals(tree):
+    plain = set(texts(neighbours(tree, VOCAB, max_rules=4, max_conditions=3)))
+    got = neighbours(tree, VOCAB, max_rules=4, max_conditions=3, swap=True)
+    assert len(set(texts(got))) == len(got)
+    rules, default = split(tree)
+    for t in got:
+        if to_text(t) in plain:
+            continue
+        new_rules, new_default = split(t)
+        assert new_default == default and len(new_rules) == len(rules)
+        changed = [
+            (rule_parts(a, VOCAB), rule_parts(b, VOCAB))
+            for a, b in zip(rules, new_rules, strict=True)
+            if a != b
+        ]
+        assert len(changed) == 1
+        (old_lits, old_action), (new_lits, new_action) = changed[0]
+        assert new_action == old_action and len(new_lits) == len(old_lits)
+        (j,) = [k for k, (a, b) in enumerate(zip(old_lits, new_lits, strict=True)) if a != b]
+        # the new literal tests a condition no other literal of the rule tests
+        assert new_lits[j][0] not in {c for c, _neg in new_lits[:j] + new_lits[j + 1 :]}
+
+
+def test_swap_scouts_offers_the_swaps_in_the_scouting_climbs_only_and_all_in_every_climb():
+    def swaps_by_climb(swap):
+        """(climb, the step's candidates that only a swap makes) for each step of 6."""
+        evo = Evolution(toy_config(**scouting(learner__swap=swap)), None, progress=False)
+        lc = evo.conf.learner
+        limits = {
+            "max_rules": lc.max_rules,
+            "max_conditions": lc.max_conditions,
+            "last_rule": lc.last_rule,
+            "inverter": evo.var.inverter,
+        }
+        seen = []
+        candidates = evo._greedy_candidates
+
+        def spy(beam):
+            got, parents = candidates(beam)
+            plain, swapped = set(), set()
+            for p in beam:
+                plain |= set(texts(neighbours(to_tree(p), evo.vocabulary, **limits)))
+                swapped |= set(texts(neighbours(to_tree(p), evo.vocabulary, **limits, swap=True)))
+            fresh = {to_text(to_tree(i)) for i in got} - plain
+            assert fresh <= swapped
+            seen.append((evo._climb(), fresh))
+            return got, parents
+
+        evo._greedy_candidates = spy
+        evo.run(6)
+        return seen
+
+    scouts = swaps_by_climb("scouts")
+    assert any(fresh for c, fresh in scouts if c < 2)  # 2 scouts
+    assert not any(fresh for c, fresh in scouts if c >= 2)
+    assert any(fresh for c, fresh in swaps_by_climb("all") if c >= 2)
+    assert not any(fresh for _c, fresh in swaps_by_climb("off"))
+
+
 def test_with_reorder_a_greedy_step_tries_its_beam_trees_with_a_rule_moved():
     tree_text = "(? (-> {c0} {a0}) (-> {c1} {a1}) {a0})"
     moved_text = "(? (-> {c1} {a1}) (-> {c0} {a0}) {a0})"
@@ -413,6 +498,7 @@ LATER_LEARNER_KEYS = [
     ("learner", "polish_screen"),
     ("learner", "polish_screen_episodes"),
     ("learner", "scout_beam"),
+    ("learner", "swap"),
 ]
 
 
@@ -1018,6 +1104,10 @@ def test_a_run_with_a_scout_beam_resumes_like_left_alone(tmp_path):
     assert_resumes_like_left_alone(tmp_path, scouting(learner__scout_beam=1), climbs=3)
 
 
+def test_a_run_with_swaps_in_its_scouts_resumes_like_left_alone(tmp_path):
+    assert_resumes_like_left_alone(tmp_path, scouting(learner__swap="scouts"), climbs=3)
+
+
 @pytest.mark.parametrize(
     ("over", "message"),
     [
@@ -1033,6 +1123,11 @@ def test_a_run_with_a_scout_beam_resumes_like_left_alone(tmp_path):
             r"learner.scout_beam = 1 needs learner.scouts > 0 .*or learner.scout_beam = 0",
         ),
         (scouting(learner__scout_beam=-1), r"learner.scout_beam.*integer from 0 to 1000"),
+        (
+            scouting(learner__scouts=0, learner__swap="scouts"),
+            r"learner.swap = 'scouts' needs learner.scouts > 0 .*or learner.swap = 'all' or 'off'",
+        ),
+        (scouting(learner__swap="yes"), r"learner.swap.*'off', 'scouts' or 'all'"),
     ],
     ids=[
         "without_restarts",
@@ -1041,6 +1136,8 @@ def test_a_run_with_a_scout_beam_resumes_like_left_alone(tmp_path):
         "no_steps",
         "scout_beam_without_scouts",
         "negative_scout_beam",
+        "swap_scouts_without_scouts",
+        "swap_not_a_choice",
     ],
 )
 def test_bad_scouts_name_the_key_and_what_they_need(over, message):
