@@ -42,6 +42,7 @@ from evobt.evo.evaluation import (
     EnvSpec,
     EvaluationError,
     FitnessCache,
+    evaluate_groups,
     evaluate_trees,
     result_from_plain,
     result_to_plain,
@@ -630,19 +631,21 @@ class Evolution:
         groups: dict[tuple[int, ...], list[int]] = {}
         for i, k in enumerate(parents):
             groups.setdefault(where[k], []).append(i)
-        score = [0.0] * len(candidates)
-        evals = hits = episodes = 0
+        batches = [
+            ([to_tree(candidates[i]) for i in members], [seeds[e] for e in episodes_at])
+            for episodes_at, members in groups.items()
+        ]
         with progress_bar(len(candidates), f"screen {g}", self.progress, None) as bar:
-            for episodes_at, members in groups.items():
-                screen = [seeds[e] for e in episodes_at]
-                trees = [to_tree(candidates[i]) for i in members]
-                results, e, h = evaluate_trees(
-                    trees, screen, self.env_spec, self.backend, self.cache, bar.update
-                )
-                evals, hits, episodes = evals + e, hits + h, episodes + e * len(screen)
-                for i, r in zip(members, results, strict=True):
-                    score[i] = r.fitness - cost * len(candidates[i]) - offset[parents[i]]
-        return score, evals, hits, episodes
+            # every beam tree's neighbours in one map: one round trip to the workers a step
+            results, evals, hits = evaluate_groups(
+                batches, self.env_spec, self.backend, self.cache, bar.update
+            )
+        score = [0.0] * len(candidates)
+        for members, group in zip(groups.values(), results, strict=True):
+            for i, r in zip(members, group, strict=True):
+                score[i] = r.fitness - cost * len(candidates[i]) - offset[parents[i]]
+        episodes = sum(e * len(screen) for e, (_trees, screen) in zip(evals, batches, strict=True))
+        return score, sum(evals), hits, episodes
 
     def _climb(self) -> int:
         """The greedy climb the last logged step belongs to (0 before any restart)."""

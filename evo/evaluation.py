@@ -179,24 +179,41 @@ def evaluate_trees(
 ) -> tuple[list[EvalResult], int, int]:
     """Score ``trees`` on ``seeds``: cache hits are free, the rest go to ``backend`` once per
     distinct canonical tree. Returns (results in order, evaluations run, cache hits)."""
-    seeds_t = tuple(seeds)
-    keys = [(cache_key_text(t), seeds_t) for t in trees]
+    (results,), (evals,), hits = evaluate_groups([(trees, seeds)], env, backend, cache, progress)
+    return results, evals, hits
+
+
+def evaluate_groups(
+    groups: Sequence[tuple[Sequence[Node], Sequence[int]]],
+    env: EnvSpec,
+    backend: Any,
+    cache: FitnessCache,
+    progress: Any = None,
+) -> tuple[list[list[EvalResult]], list[int], int]:
+    """Score each group's trees on that group's seeds, as :func:`evaluate_trees` does, with
+    one call of ``backend.map`` for all of them (one round trip to the workers). Returns (per
+    group, its results in order; per group, the evaluations run for it, a tree shared with
+    an earlier group on the same seeds counting there; cache hits)."""
+    keyed = [[(cache_key_text(t), tuple(seeds)) for t in trees] for trees, seeds in groups]
     todo: dict[tuple[str, tuple[int, ...]], EvalTask] = {}
+    evals = [0] * len(groups)
     hits = 0
-    for key in keys:
-        if key in cache.entries or key in todo:
-            hits += 1
-            continue
-        todo[key] = EvalTask(env, key[0], seeds_t)
+    for g, keys in enumerate(keyed):
+        for key in keys:
+            if key in cache.entries or key in todo:
+                hits += 1
+                continue
+            todo[key] = EvalTask(env, key[0], key[1])
+            evals[g] += 1
     if todo:
         results = backend.map(list(todo.values()), progress)
         for key, res in zip(todo, results, strict=True):
             if res.error is not None:
-                raise EvaluationError(todo[key].tree_text, seeds_t, res.error)
+                raise EvaluationError(key[0], key[1], res.error)
             cache.entries[key] = res
     cache.hits += hits
     cache.misses += len(todo)
-    return [cache.entries[k] for k in keys], len(todo), hits
+    return [[cache.entries[k] for k in keys] for keys in keyed], evals, hits
 
 
 class EvaluationError(RuntimeError):

@@ -42,3 +42,26 @@ def log_without_time(run_dir: Path) -> list[dict[str, str]]:
     for r in rows:
         r.pop("wall_seconds")
     return rows
+
+
+def spy_evaluations(monkeypatch, record) -> None:
+    """Make the engine call ``record(trees, seeds, evaluations)`` for every group of trees it
+    scores on the same seeds, through ``evaluate_trees`` or ``evaluate_groups`` (one call
+    per group, after it is scored; ``evaluations``: those run for it, hits not counted)."""
+    import evobt.evo.engine as engine
+
+    real_trees, real_groups = engine.evaluate_trees, engine.evaluate_groups
+
+    def trees(trees, seeds, *args, **kw):
+        out = real_trees(trees, seeds, *args, **kw)
+        record(list(trees), list(seeds), out[1])
+        return out
+
+    def groups(groups, *args, **kw):
+        out = real_groups(groups, *args, **kw)
+        for (ts, seeds), evals in zip(groups, out[1], strict=True):
+            record(list(ts), list(seeds), evals)
+        return out
+
+    monkeypatch.setattr(engine, "evaluate_trees", trees)
+    monkeypatch.setattr(engine, "evaluate_groups", groups)

@@ -13,6 +13,7 @@ from evobt.evo.evaluation import (
     EvalTask,
     EvaluationError,
     FitnessCache,
+    evaluate_groups,
     evaluate_task,
     evaluate_trees,
 )
@@ -52,6 +53,25 @@ def test_the_cache_never_answers_for_other_episode_seeds():
     assert on_b.fitness == direct.fitness and on_b.per_episode == direct.per_episode
     (again,), evals, hits = evaluate_trees([WALL_BOUND], [0, 1], TOY, backend, cache)
     assert (evals, hits) == (0, 1) and again.fitness == on_a.fitness
+
+
+def test_groups_on_their_own_seeds_go_to_the_backend_in_one_map_and_score_as_one_by_one():
+    other = parse("(-> move move)")
+    groups = [([WALL_BOUND, other], [0, 1]), ([other, WALL_BOUND, other], [5, 6])]
+    cache, calls = FitnessCache({}), []
+
+    class Counting(Recording):
+        def map(self, tasks, progress=None):
+            calls.append(len(tasks))
+            return super().map(tasks, progress)
+
+    got, evals, hits = evaluate_groups(groups, TOY, Counting(), cache)
+    assert calls == [4] and evals == [2, 2] and hits == 1  # the repeated tree is a hit
+    for (trees, seeds), results in zip(groups, got, strict=True):
+        alone, _e, _h = evaluate_trees(trees, seeds, TOY, Recording(), FitnessCache())
+        assert [r.per_episode for r in results] == [r.per_episode for r in alone]
+    _got, evals, hits = evaluate_groups(groups, TOY, Counting(), cache)
+    assert calls == [4] and evals == [0, 0] and hits == 5  # all cached: no map at all
 
 
 def test_with_rotating_seeds_every_fitness_is_that_of_the_generations_own_episodes(tmp_path):

@@ -14,7 +14,7 @@ from evobt.evo.operators import is_valid
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from .helpers import log_without_time, run_toy, toy_config
+from .helpers import log_without_time, run_toy, spy_evaluations, toy_config
 
 VOCAB = Vocabulary(["c1", "c2", "c3"], ["a1", "a2"])
 
@@ -335,19 +335,13 @@ def failure_screening_run(screen="failures", keep=5, parsimony=0.01, n=2):
 def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
     monkeypatch, screen
 ):
-    import evobt.evo.engine as engine
-
     evo, beam = failure_screening_run(screen)
     seeds = evo.train_seeds(1)
     calls = []
-    real = engine.evaluate_trees
-
-    def spy(trees, ep_seeds, *args):
-        out = real(trees, ep_seeds, *args)
-        calls.append(([to_text(t) for t in trees], list(ep_seeds), out[1]))
-        return out
-
-    monkeypatch.setattr(engine, "evaluate_trees", spy)
+    spy_evaluations(
+        monkeypatch,
+        lambda trees, ep_seeds, e: calls.append(([to_text(t) for t in trees], ep_seeds, e)),
+    )
     evo.run(1)
     row, train = evo.logbook[-1], [c for c in calls if set(c[1]) <= set(seeds)]
     assert row["evaluations"] == sum(e for *_, e in train)  # every group's screening counted
@@ -367,20 +361,16 @@ def test_failure_screening_scores_each_beam_trees_neighbours_where_it_did_worst(
 
 
 def test_a_contrast_screen_of_odd_size_takes_the_fewer_from_the_worst(monkeypatch):
-    import evobt.evo.engine as engine
-
     evo, beam = failure_screening_run("contrast", n=3)
     beam[0].cases = (40.0, 35.0, 30.0, 25.0, 20.0)  # worst last: 4, then 3
     seeds = evo.train_seeds(1)
     screens = []
-    real = engine.evaluate_trees
 
-    def spy(trees, ep_seeds, *args):
+    def spy(trees, ep_seeds, _evals):
         if len(ep_seeds) == 3:
             screens.append([seeds.index(s) for s in ep_seeds])
-        return real(trees, ep_seeds, *args)
 
-    monkeypatch.setattr(engine, "evaluate_trees", spy)
+    spy_evaluations(monkeypatch, spy)
     evo.run(1)
     # 3 // 2 = 1 worst level and the first 2 others: the first tree's 4, 0 and 1; the
     # second's 0 (its worst), 1 and 2
@@ -1242,18 +1232,13 @@ def test_the_climbs_after_the_scouts_train_on_climb_episodes_levels_of_their_own
 
 @pytest.mark.parametrize("climb_episodes", [0, 5])
 def test_every_episode_of_a_run_with_scouts_is_logged_as_played(monkeypatch, climb_episodes):
-    import evobt.evo.engine as engine_module
-
     played = []
-    real = engine_module.evaluate_trees
 
-    def counting(trees, seeds, *args, **kw):
-        results, evals, hits = real(trees, seeds, *args, **kw)
-        if list(seeds) != evo.test_seeds:  # the held-out column is reporting, not budget
+    def counting(trees, seeds, evals):
+        if seeds != evo.test_seeds:  # the held-out column is reporting, not budget
             played.append(evals * len(seeds))
-        return results, evals, hits
 
-    monkeypatch.setattr(engine_module, "evaluate_trees", counting)
+    spy_evaluations(monkeypatch, counting)
     over = scouting(learner__climb_episodes=climb_episodes)
     evo = Evolution(toy_config(**over), None, progress=False)
     evo.run(6)
@@ -1372,18 +1357,13 @@ def test_a_polishing_step_tries_the_rule_splits_and_moves():
 
 
 def test_every_episode_of_a_polished_run_is_logged_as_played(monkeypatch):
-    import evobt.evo.engine as engine_module
-
     played = []
-    real = engine_module.evaluate_trees
 
-    def counting(trees, seeds, *args, **kw):
-        results, evals, hits = real(trees, seeds, *args, **kw)
-        if list(seeds) != evo.test_seeds:
+    def counting(trees, seeds, evals):
+        if seeds != evo.test_seeds:
             played.append(evals * len(seeds))
-        return results, evals, hits
 
-    monkeypatch.setattr(engine_module, "evaluate_trees", counting)
+    spy_evaluations(monkeypatch, counting)
     evo = Evolution(toy_config(**polishing()), None, progress=False)
     evo.run()
     assert evo.polish_climb is not None
@@ -1394,8 +1374,6 @@ def test_every_episode_of_a_polished_run_is_logged_as_played(monkeypatch):
 def test_the_polishing_climb_screens_as_polish_screen_says_and_the_others_as_screen(
     monkeypatch, screen_episodes
 ):
-    import evobt.evo.engine as engine
-
     over = polishing(
         learner__screen="failures",
         learner__screen_episodes=screen_episodes,
@@ -1405,7 +1383,7 @@ def test_the_polishing_climb_screens_as_polish_screen_says_and_the_others_as_scr
     )
     evo = Evolution(toy_config(**over), None, progress=False)
     screens, played = [], []
-    real, real_evaluate = evo._screen_scores, engine.evaluate_trees
+    real = evo._screen_scores
 
     def spy(candidates, parents, beam, seeds, g):
         if evo._polishing():  # the toy scores alike everywhere: say the last levels were worst
@@ -1417,12 +1395,8 @@ def test_the_polishing_climb_screens_as_polish_screen_says_and_the_others_as_scr
         screens.append((g, evo._polishing(), evo._screening(), out[1], out[3], where))
         return out
 
-    def evaluating(trees, seeds, *args, **kw):
-        played.append(list(seeds))
-        return real_evaluate(trees, seeds, *args, **kw)
-
     evo._screen_scores = spy
-    monkeypatch.setattr(engine, "evaluate_trees", evaluating)
+    spy_evaluations(monkeypatch, lambda trees, seeds, evals: played.append(seeds))
     evo.run()
     assert evo.polish_climb is not None
     # the polish (the last two steps) on 4 of their 5 levels, the 2 worst and the first 2
