@@ -21,9 +21,11 @@ from evobt.evo.bench.cost import (
 )
 from evobt.evo.bench.format import format_report
 from evobt.evo.bench.generation import (
+    GREEDY_BEAM_TREES,
     bench_generation,
     copy_cfg,
     generation_tasks,
+    greedy_screen_tasks,
     independent_passes,
     platformer_config,
     worker_peak_memory_mb,
@@ -51,6 +53,7 @@ __all__ = [
     "ACTIONS",
     "CONDITIONS",
     "FETCH_WANDER_TREE",
+    "GREEDY_BEAM_TREES",
     "PLATFORMER_MID_TREE",
     "QUICKSTART",
     "bench_cache",
@@ -68,6 +71,7 @@ __all__ = [
     "format_report",
     "format_runner_table",
     "generation_tasks",
+    "greedy_screen_tasks",
     "independent_passes",
     "make_leaves",
     "platformer_config",

@@ -65,6 +65,36 @@ def platformer_config(population: int = 48, episodes: int = 3) -> dict[str, Any]
     return cfg
 
 
+#: the platformer default's vocabulary (experiments/platformer.toml's [env])
+PLATFORMER_DEFAULT_ENV: dict[str, Any] = {"difficulty": 2, "field": 3, "predictive": True}
+#: beam trees of the platformer default's steps: their neighbours are a step's screen map
+GREEDY_BEAM_TREES: tuple[str, ...] = (
+    "(? (-> path_clear move_right) jump_right)",
+    "(? (-> obstacle_in_cell_7 shoot) (-> path_clear move_right) jump_right)",
+)
+
+
+def greedy_screen_tasks(tree_text: str, episodes: int = 4, limit: int = 0) -> list[Any]:
+    """The screen map of a step of the platformer default (``learner.kind = "greedy"``):
+    every neighbour of ``tree_text`` within the default's limits, each on ``episodes``
+    training levels (the default screens on 4), one task per distinct canonical tree; the
+    first ``limit`` of them (0: all)."""
+    from evobt.bt.text import parse
+    from evobt.envs.registry import make
+    from evobt.evo.evaluation import EnvSpec, EvalTask, cache_key_text
+    from evobt.evo.greedy import neighbours
+
+    env = make("platformer", **PLATFORMER_DEFAULT_ENV)
+    vocabulary = env.vocabulary()
+    spec = EnvSpec.of("platformer", PLATFORMER_DEFAULT_ENV)
+    seeds = tuple(env.seeds("train", episodes))
+    trees = neighbours(
+        parse(tree_text, vocabulary), vocabulary, max_rules=5, max_conditions=3, last_rule=True
+    )
+    keys = list(dict.fromkeys(cache_key_text(t) for t in trees))
+    return [EvalTask(spec, k, seeds) for k in keys[: limit or None]]
+
+
 def _peak_rss_mb() -> float:
     """Peak resident memory of this process in MiB (Linux/macOS ``ru_maxrss``)."""
     import resource

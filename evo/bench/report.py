@@ -12,9 +12,11 @@ from evobt.bt import parse
 from evobt.evo.bench.cache import bench_cache
 from evobt.evo.bench.cost import cost_breakdown, episode_length_scaling, tree_size_scaling
 from evobt.evo.bench.generation import (
+    GREEDY_BEAM_TREES,
     bench_generation,
     copy_cfg,
     generation_tasks,
+    greedy_screen_tasks,
     platformer_config,
 )
 from evobt.evo.bench.physics import (
@@ -131,6 +133,17 @@ def _generations(
     )
     gen["platformer"]["population"] = p_cfg["population"]["size"]
     gen["platformer"]["train_episodes"] = p_cfg["evaluation"]["train_episodes"]
+    say("one greedy step's screen: the platformer default's neighbours on every backend")
+    first, second = GREEDY_BEAM_TREES
+    limit = 120 if quick else 0
+    gen["platformer_greedy"] = bench_generation(
+        greedy_screen_tasks(first, limit=limit),
+        workers=n,
+        repeats=1 if quick else 3,
+        backends=backends,
+        timed_tasks=greedy_screen_tasks(second, limit=limit),
+    )
+    gen["platformer_greedy"]["train_episodes"] = 4
     return gen, fetch_tasks
 
 

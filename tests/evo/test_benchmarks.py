@@ -72,6 +72,24 @@ def test_generation_tasks_are_the_engines_generation_zero(tmp_path, init):
         assert planned in {t.tree_text for t in tasks}
 
 
+def test_the_greedy_screen_map_is_the_platformer_defaults_screen_of_its_beam_tree():
+    from evobt.evo.config import load_config
+    from evobt.evo.genome import to_tree
+
+    cfg = load_config("experiments/platformer.toml", ["evaluation.backend=serial"])
+    evo = Evolution(cfg, progress=False)
+    assert evo.env_spec == B.greedy_screen_tasks(B.GREEDY_BEAM_TREES[0], limit=1)[0].env
+    for text in B.GREEDY_BEAM_TREES:
+        beam = [evo.cls(evo.var.genome(parse(text, evo.vocabulary)))]
+        candidates, _parents = evo._greedy_candidates(beam)
+        tasks = B.greedy_screen_tasks(text)
+        assert [t.tree_text for t in tasks] == list(
+            dict.fromkeys(cache_key_text(to_tree(c)) for c in candidates)
+        )
+        assert {len(t.seeds) for t in tasks} == {cfg["learner"]["screen_episodes"]}
+    assert len(B.greedy_screen_tasks(B.GREEDY_BEAM_TREES[0], limit=5)) == 5
+
+
 def test_bench_generation_reports_every_backend_and_identical_results():
     tasks = B.generation_tasks(tiny_fetch_config())[:2]
     out = B.bench_generation(tasks, workers=1, repeats=1, backends=("serial", "process"))
