@@ -335,6 +335,21 @@ REFERENCES: dict[str, Reference] = {
         before_scouts=False,
         before_polish=False,
     ),
+    "platformer_v400_p400_ablation": _platformer_default(
+        "the platformer default's ablation: 400 validation levels instead of 200 and a polish "
+        "on 400 levels of its own instead of 200 (evaluation.validation_episodes = 400, "
+        "learner.polish_episodes = 400), 10 seeds",
+        "platformer_v400_p400_ablation",
+        10,
+        (
+            "evaluation.validation_episodes=400",
+            "learner.polish_episodes=400",
+            "name=platformer_v400_p400_ablation",
+        ),
+        "about 75 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
+    ),
     "platformer_screen6_ablation": _platformer_default(
         "the platformer default's ablation: neighbours screened on their tree's 6 worst "
         "training levels instead of 4 (learner.screen_episodes = 6), 5 seeds",
