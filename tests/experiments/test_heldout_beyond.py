@@ -36,6 +36,24 @@ def test_it_prints_each_runs_rate_the_median_and_the_pooled_interval(capsys):
     assert "levels 2-2, 10 runs: " in out and "median" in out and "pooled" in out
 
 
+def test_blocks_give_each_blocks_median_over_the_runs_and_their_mean(monkeypatch, capsys):
+    mod = load()
+    # level k of the held-out split is completed by run r when k <= r (runs 1-10; levels 1-4)
+    runs = {d: r for r, d in enumerate(mod.run_dirs(STUDY), start=1)}
+
+    def outcomes(run_dir, skip, episodes):
+        return [k <= runs[run_dir] for k in range(skip + 1, episodes + 1)]
+
+    monkeypatch.setattr(mod, "outcomes", outcomes)
+    assert mod.main([str(STUDY), "--episodes", "4", "--blocks", "2"]) == 0
+    out = capsys.readouterr().out
+    # levels 1-2: run 1 completes 1 of 2, the others 2 (median 1); levels 3-4: run 1 and 2 none,
+    # run 3 one, the others both (median 1)
+    assert "levels 1-2, 10 runs: median 1.000 [1.000, 1.000]" in out
+    assert "levels 3-4, 10 runs: median 1.000 [0.625, 1.000]" in out
+    assert "mean of the 2 blocks' medians 1.000" in out
+
+
 def test_bad_arguments_say_what_is_wrong(tmp_path, capsys):
     mod = load()
     assert mod.main([str(tmp_path)]) == 2
@@ -43,3 +61,6 @@ def test_bad_arguments_say_what_is_wrong(tmp_path, capsys):
     with pytest.raises(SystemExit):
         mod.main([str(STUDY), "--skip", "5", "--episodes", "5"])
     assert "--skip 5 must be" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        mod.main([str(STUDY), "--episodes", "5", "--blocks", "6"])
+    assert "--blocks 6 must be" in capsys.readouterr().err
