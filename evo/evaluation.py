@@ -194,7 +194,10 @@ def evaluate_groups(
     one call of ``backend.map`` for all of them (one round trip to the workers). Returns (per
     group, its results in order; per group, the evaluations run for it, a tree shared with
     an earlier group on the same seeds counting there; cache hits)."""
-    keyed = [[(cache_key_text(t), tuple(seeds)) for t in trees] for trees, seeds in groups]
+    keyed = []
+    for trees, seeds in groups:
+        seeds_t = tuple(seeds)
+        keyed.append([(cache_key_text(t), seeds_t) for t in trees])
     todo: dict[tuple[str, tuple[int, ...]], EvalTask] = {}
     evals = [0] * len(groups)
     hits = 0

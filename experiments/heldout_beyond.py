@@ -63,9 +63,9 @@ def print_blocks(study: Path, episodes: int, size: int) -> None:
     won = [outcomes(d, 0, episodes) for d in run_dirs(study)]
     medians = []
     for start in range(0, episodes, size):
-        rates = [sum(w[start : start + size]) / len(w[start : start + size]) for w in won]
-        medians.append(statistics.median(rates))
         end = min(start + size, episodes)
+        rates = [sum(w[start:end]) / (end - start) for w in won]
+        medians.append(statistics.median(rates))
         print(f"{study}: levels {start + 1}-{end}, {len(won)} runs: median {median_iqr(rates)}")
     print(f"{study}: mean of the {len(medians)} blocks' medians {statistics.fmean(medians):.3f}")
 
