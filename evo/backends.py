@@ -10,6 +10,7 @@ key ``evaluation.backend`` and the ``--backend`` choices are derived from that t
 
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import signal
@@ -17,7 +18,7 @@ import threading
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any, ClassVar
 
 from evobt.evo.evaluation import EnvSpec, EvalResult, EvalTask, evaluate_task
@@ -199,6 +200,11 @@ def dask_chunk_size(n_tasks: int, workers: int, task_seconds: float = 0.0) -> in
     return max(1, round(DASK_CHUNK_SECONDS / task_seconds))
 
 
+#: seconds between two looks at the dask workers alive (a scheduler round trip): workers that
+#: join or come back later get an actor at the first map after the next look
+DASK_WORKERS_SECONDS = 5.0
+
+
 #: dask settings of the LocalCluster the dask backend starts (see :class:`DaskBackend`)
 #: (the scheduler's worker-saturation stays at dask's 1.1: with "inf", every chunk sent ahead,
 #: a fetch generation ran at a median 0.51 of the serial speed per worker against 0.77,
@@ -209,18 +215,40 @@ LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
 }
 
 
+class Evaluator:
+    """The dask backend's actor, one per worker: it holds the env specs it was sent once
+    (:meth:`load`) and evaluates chunks of packed tasks against them, in order."""
+
+    def __init__(self) -> None:
+        self._specs: dict[int, tuple[EnvSpec, ...]] = {}
+
+    def load(self, key: int, specs: tuple[EnvSpec, ...]) -> None:
+        """Keep ``specs`` under ``key`` for the chunks that name it."""
+        self._specs[key] = specs
+
+    def evaluate(self, key: int, items: list[tuple[int, str, tuple[int, ...]]]) -> list[EvalResult]:
+        """:func:`evaluate_packed` of ``items`` against the specs loaded as ``key``."""
+        return evaluate_packed(self._specs[key], items)
+
+
 class DaskBackend(Backend):
     """Dask distributed: a running scheduler at ``address``, or a LocalCluster of ``workers``
     single-threaded worker processes when no address is given.
 
     Short evaluations (a platformer episode takes about 2 ms) are dominated by the cost of a
     task, so: tasks go in chunks sized from the mean task time of the previous map
-    (:func:`dask_chunk_size`, as the process backend does); the environment specs are
-    scattered to every worker once and chunks carry only (spec index, tree text, seeds); the
-    LocalCluster's workers run without dask's sampling profiler. The scheduler hands out
-    chunks as workers free up (its default ``worker-saturation``), which balances chunks of
-    uneven length; for a scheduler you start yourself, set
-    ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False`` in the workers' environment."""
+    (:func:`dask_chunk_size`, as the process backend does), and the chunks go to one
+    :class:`Evaluator` actor per worker, made on the first map: a call to an actor goes to its
+    worker without the scheduler's task bookkeeping (a map of two chunks costs about 3 ms
+    where two tasks cost about 17 ms). The env specs are sent to each actor once and chunks
+    carry only (spec index, tree text, seeds). A thread of this process per actor takes the
+    next chunk as its actor finishes one, which balances chunks of uneven length. When an
+    actor's worker is lost, the chunks left go as dask tasks (the scheduler retries them on
+    the workers left) and the next map makes new actors on the workers then alive. The
+    LocalCluster's workers run without dask's sampling profiler; for a scheduler you start
+    yourself, set ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False`` in the workers'
+    environment and start them with ``--nthreads 1`` (an actor runs in one thread of its
+    worker, and evaluation holds the GIL: start more worker processes instead)."""
 
     name = "dask"
 
@@ -242,10 +270,17 @@ class DaskBackend(Backend):
                 self._cluster = LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
                 )
-            self._client = Client(self._cluster)
+            # the workers are local: actor calls go straight to them, not through the scheduler
+            self._client = Client(self._cluster, direct_to_workers=True)
         self.workers = max(1, len(self._client.scheduler_info().get("workers", {})))
         self._task_s = 0.0  # mean task duration of the last map (chunking only)
         self._specs: dict[tuple[EnvSpec, ...], Any] = {}  # specs -> their scattered future
+        self._spec_keys: dict[tuple[EnvSpec, ...], int] = {}  # specs -> their key in actors
+        self._actors: dict[str, Any] = {}  # worker address -> its Evaluator
+        self._loaded: dict[str, set[int]] = {}  # worker address -> the spec keys its actor holds
+        self._looked = -math.inf  # time.monotonic() of the last look at the workers
+        self._threads: ThreadPoolExecutor | None = None  # one per actor: each drives its own
+        self._thread_count = 0
 
     def _scattered(self, specs: tuple[EnvSpec, ...]) -> Any:
         """The future of ``specs`` on every worker (scattered on first use)."""
@@ -255,9 +290,38 @@ class DaskBackend(Backend):
             self._specs[specs] = fut
         return fut
 
-    def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
-        from distributed import as_completed
+    def _evaluators(self) -> list[tuple[str, Any]]:
+        """(worker address, its :class:`Evaluator` actor) for every worker alive: the set of
+        workers is looked up on the first map, after a lost actor, and then at most every
+        :data:`DASK_WORKERS_SECONDS` (a scheduler round trip), so that workers that join or
+        come back get actors of their own."""
+        now = time.monotonic()
+        if self._actors and now - self._looked < DASK_WORKERS_SECONDS:
+            return list(self._actors.items())
+        self._looked = now
+        alive = list(self._client.scheduler_info().get("workers", {}))
+        for a in [a for a in self._actors if a not in alive]:
+            del self._actors[a]
+            self._loaded.pop(a, None)
+        new = [a for a in alive if a not in self._actors]
+        futures = [
+            self._client.submit(
+                Evaluator, actor=True, workers=[a], allow_other_workers=False, pure=False
+            )
+            for a in new
+        ]
+        for a, f in zip(new, futures, strict=True):
+            self._actors[a] = f.result()
+            self._loaded[a] = set()
+        self.workers = max(1, len(self._actors))
+        if self._threads is None or self._thread_count < len(self._actors):
+            if self._threads is not None:
+                self._threads.shutdown()
+            self._threads = ThreadPoolExecutor(self.workers, thread_name_prefix="evobt-dask")
+            self._thread_count = self.workers
+        return list(self._actors.items())
 
+    def map(self, tasks: list[EvalTask], progress: Progress = None) -> list[EvalResult]:
         if not tasks:
             return []
         size = dask_chunk_size(len(tasks), self.workers, self._task_s)
@@ -265,24 +329,103 @@ class DaskBackend(Backend):
         which = {spec: i for i, spec in enumerate(specs)}
         packed = [(which[t.env], t.tree_text, t.seeds) for t in tasks]
         chunks = [packed[i : i + size] for i in range(0, len(packed), size)]
-        spec_future = self._scattered(specs)
-        # pure=False: identical chunks must each run (and never collapse into one key)
-        futures = self._client.map(evaluate_packed, [spec_future] * len(chunks), chunks, pure=False)
-        index = {f.key: i for i, f in enumerate(futures)}
-        out: list[Any] = [None] * len(tasks)
-        # with_results: each chunk's results come with its completion, not one gather each
-        for f, results in as_completed(futures, with_results=True):
-            start = index[f.key] * size
-            out[start : start + len(results)] = results
-            if progress:
-                progress(len(results))
+        done: list[list[EvalResult] | None] = [None] * len(chunks)
+        if not self._map_actors(specs, chunks, done, progress):
+            self._looked = -math.inf  # a worker was lost: look again on the next map
+            self._map_tasks(specs, chunks, done, progress)
+        out = [r for results in done for r in results]  # type: ignore[union-attr]
         self._task_s = sum(r.seconds for r in out) / len(out)
         return out
+
+    def _map_actors(
+        self,
+        specs: tuple[EnvSpec, ...],
+        chunks: list[list[Any]],
+        done: list[list[EvalResult] | None],
+        progress: Progress,
+    ) -> bool:
+        """Evaluate ``chunks`` on the actors into ``done``; False when an actor failed (the
+        chunks it held are left ``None``)."""
+        import queue
+
+        actors = self._evaluators()
+        if not actors:
+            return False
+        key = self._spec_keys.setdefault(specs, len(self._spec_keys))
+        todo = iter(range(len(chunks)))
+        lock = threading.Lock()
+        finished: queue.SimpleQueue = queue.SimpleQueue()
+
+        def drive(j: int) -> None:
+            (address, actor), i = actors[j], None
+            try:
+                loaded = self._loaded[address]
+                if key not in loaded:
+                    actor.load(key, specs).result()
+                    loaded.add(key)
+                while True:
+                    with lock:
+                        i = next(todo, None)
+                    if i is None:
+                        break
+                    finished.put((i, actor.evaluate(key, chunks[i]).result()))
+                    i = None
+            except Exception as exc:  # the worker or its connection is gone
+                self._loaded[address] = set()
+                finished.put((i, exc))
+            finally:
+                finished.put(None)  # this actor is done
+
+        assert self._threads is not None
+        for j in range(len(actors)):
+            self._threads.submit(drive, j)
+        running, ok = len(actors), True
+        while running:
+            item = finished.get()
+            if item is None:
+                running -= 1
+            elif isinstance(item[1], Exception):
+                ok = False
+            else:
+                done[item[0]] = item[1]
+                if progress:
+                    progress(len(item[1]))
+        return ok
+
+    def _map_tasks(
+        self,
+        specs: tuple[EnvSpec, ...],
+        chunks: list[list[Any]],
+        done: list[list[EvalResult] | None],
+        progress: Progress,
+    ) -> None:
+        """Evaluate the chunks still ``None`` in ``done`` as dask tasks (the scheduler places
+        and, when a worker is lost, retries them)."""
+        from distributed import as_completed
+
+        left = [i for i, results in enumerate(done) if results is None]
+        if not left:
+            return
+        spec_future = self._scattered(specs)
+        # pure=False: identical chunks must each run (and never collapse into one key)
+        futures = self._client.map(
+            evaluate_packed, [spec_future] * len(left), [chunks[i] for i in left], pure=False
+        )
+        index = {f.key: i for f, i in zip(futures, left, strict=True)}
+        # with_results: each chunk's results come with its completion, not one gather each
+        for f, results in as_completed(futures, with_results=True):
+            done[index[f.key]] = results
+            if progress:
+                progress(len(results))
 
     def on_workers(self, fn: Callable[[], Any]) -> list[Any]:
         return list(self._client.run(fn).values())
 
     def close(self) -> None:
+        if self._threads is not None:
+            self._threads.shutdown()
+            self._threads = None
+        self._actors.clear()
         self._specs.clear()
         self._client.close()
         if self._cluster is not None:

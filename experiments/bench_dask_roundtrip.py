@@ -1,7 +1,10 @@
 """What one map costs the dask backend beyond its work: the round trip of ``client.map`` +
 ``gather`` of one task per worker, each busy for 0, 30, 60, 120 and 240 ms, on the backend's
 own LocalCluster (or a scheduler at ``--address``). The efficiency of a map is its work per
-worker over its round trip: a floor of what any chunking can reach on a map that small.
+worker over its round trip: a floor of what any chunking can reach on a map that small. Then
+the same for the backend's own path since 2026-12-24: one call per worker of its
+:class:`~evobt.evo.backends.Evaluator` actor, each with a chunk that holds no task (no work:
+the fixed cost of a map on that path).
 
     python experiments/bench_dask_roundtrip.py [--workers 2] [--rounds 30] [--address tcp://...]
 """
@@ -45,6 +48,20 @@ def rows(client: Any, workers: int, rounds: int) -> list[tuple[float, float, flo
     return out
 
 
+def actor_round_trip(actors: list[Any], rounds: int) -> float:
+    """The median, over ``rounds``, of the wall time of one empty evaluation call to each of
+    ``actors`` at once (the key of an empty spec tuple, loaded first), results awaited."""
+    for a in actors:
+        a.load(-1, ()).result()
+    times = []
+    for _ in range(rounds):
+        start = time.perf_counter()
+        for f in [a.evaluate(-1, []) for a in actors]:
+            f.result()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
 def main(argv: list[str] | None = None) -> None:
     from evobt.evo.backends import DaskBackend
 
@@ -65,6 +82,9 @@ def main(argv: list[str] | None = None) -> None:
                 if seconds
                 else f"| 0 ms | {rt * 1e3:.1f} ms | |"
             )
+        actors = [a for _, a in backend._evaluators()]
+        rt = actor_round_trip(actors, args.rounds)
+        print(f"actor calls, one per worker, no work: {rt * 1e3:.1f} ms (median)")
     finally:
         backend.close()
 

@@ -1,6 +1,11 @@
-"""The dask backend's chunking, spec scattering and result order (issue 16)."""
+"""The dask backend's chunking, actors, fallback to tasks and result order (issue 16)."""
 
 from __future__ import annotations
+
+import math
+import os
+import signal
+import time
 
 import pytest
 from evobt.evo.backends import (
@@ -70,8 +75,70 @@ def test_dask_backend_returns_serial_results_in_order_on_every_map():
             assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
             assert all(r.error is None for r in got)
         assert b._task_s > 0.0
-        assert len(b._specs) == 1  # the specs were scattered once
+        assert len(b._spec_keys) == 1  # the specs went to each actor once
+        assert list(b._loaded.values()) == [{0}, {0}]
+        assert b._specs == {}  # and no task ran: nothing was scattered
         seen: list[int] = []
         b.map(tasks[:3], progress=seen.append)
         assert sum(seen) == 3
         assert b.map([]) == []
+
+
+class _Done:
+    def result(self) -> None:
+        return None
+
+
+class _LostActor:
+    """An actor whose worker is lost after it took its first chunk."""
+
+    def load(self, *args: object) -> _Done:
+        return _Done()
+
+    def evaluate(self, *args: object) -> None:
+        raise OSError("Unable to contact Actor's worker")
+
+
+@pytest.mark.slow
+def test_dask_backend_falls_back_to_tasks_when_an_actor_is_lost_and_makes_new_ones():
+    pytest.importorskip("distributed")
+    from evobt.evo.backends import DaskBackend
+
+    tasks = _tasks()
+    want = [(r.fitness, r.per_episode, r.metrics) for r in SerialBackend().map(tasks)]
+    with DaskBackend(workers=2) as b:
+        b.map(tasks)
+        lost, kept = list(b._actors)
+        b._actors[lost] = _LostActor()
+        b._loaded[lost] = set()
+        seen: list[int] = []
+        got = b.map(tasks, progress=seen.append)
+        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
+        assert sum(seen) == len(tasks)  # every task counted once, whoever ran it
+        assert len(b._specs) == 1  # the lost chunk went as a task
+        assert b._looked == -math.inf  # the workers are looked at again on the next map
+        del b._actors[lost]  # as if its worker had come back under the same address
+        got = b.map(tasks)
+        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
+        assert set(b._actors) == {lost, kept}  # a new actor for the worker without one
+
+
+@pytest.mark.slow
+def test_dask_backend_survives_a_killed_worker_and_uses_it_again_once_it_is_back():
+    pytest.importorskip("distributed")
+    from evobt.evo.backends import DaskBackend
+
+    tasks = _tasks()
+    want = [(r.fitness, r.per_episode, r.metrics) for r in SerialBackend().map(tasks)]
+    with DaskBackend(workers=2) as b:
+        b.map(tasks)
+        os.kill(b.on_workers(os.getpid)[0], signal.SIGKILL)  # its nanny starts a new one
+        got = b.map(tasks)
+        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
+        deadline = time.monotonic() + 60
+        while len(b._actors) < 2 and time.monotonic() < deadline:
+            time.sleep(0.5)
+            b._looked = -math.inf  # look now, not DASK_WORKERS_SECONDS later
+            got = b.map(tasks)
+            assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
+        assert len(b._actors) == 2 and b.workers == 2
