@@ -54,6 +54,11 @@ def _tasks() -> list[EvalTask]:
     return [*out, *out[:2]]  # mixed specs and repeated tasks
 
 
+def _outcomes(results: list) -> list[tuple]:
+    """What a map's results say, in order (times left out)."""
+    return [(r.fitness, r.per_episode, r.metrics) for r in results]
+
+
 def test_packed_chunks_evaluate_like_tasks():
     tasks = _tasks()
     specs = tuple(dict.fromkeys(t.env for t in tasks))
@@ -68,11 +73,11 @@ def test_dask_backend_returns_serial_results_in_order_on_every_map():
     from evobt.evo.backends import DaskBackend
 
     tasks = _tasks()
-    want = [(r.fitness, r.per_episode, r.metrics) for r in SerialBackend().map(tasks)]
+    want = _outcomes(SerialBackend().map(tasks))
     with DaskBackend(workers=2) as b:
         for _ in range(2):  # the second map chunks by the first's task times
             got = b.map(tasks)
-            assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
+            assert _outcomes(got) == want
             assert all(r.error is None for r in got)
         assert b._task_s > 0.0
         assert len(b._spec_keys) == 1  # the specs went to each actor once
@@ -99,46 +104,47 @@ class _LostActor:
         raise OSError("Unable to contact Actor's worker")
 
 
-@pytest.mark.slow
-def test_dask_backend_falls_back_to_tasks_when_an_actor_is_lost_and_makes_new_ones():
+@pytest.fixture
+def warm_dask():
+    """A dask backend of 2 workers after one map of :func:`_tasks`, the tasks, and what the
+    serial backend makes of them."""
     pytest.importorskip("distributed")
     from evobt.evo.backends import DaskBackend
 
     tasks = _tasks()
-    want = [(r.fitness, r.per_episode, r.metrics) for r in SerialBackend().map(tasks)]
     with DaskBackend(workers=2) as b:
         b.map(tasks)
-        lost, kept = list(b._actors)
-        b._actors[lost] = _LostActor()
-        b._loaded[lost] = set()
-        seen: list[int] = []
-        got = b.map(tasks, progress=seen.append)
-        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
-        assert sum(seen) == len(tasks)  # every task counted once, whoever ran it
-        assert len(b._specs) == 1  # the lost chunk went as a task
-        assert b._looked == -math.inf  # the workers are looked at again on the next map
-        del b._actors[lost]  # as if its worker had come back under the same address
-        got = b.map(tasks)
-        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
-        assert set(b._actors) == {lost, kept}  # a new actor for the worker without one
+        yield b, tasks, _outcomes(SerialBackend().map(tasks))
 
 
 @pytest.mark.slow
-def test_dask_backend_survives_a_killed_worker_and_uses_it_again_once_it_is_back():
-    pytest.importorskip("distributed")
-    from evobt.evo.backends import DaskBackend
+def test_dask_backend_falls_back_to_tasks_when_an_actor_is_lost_and_makes_new_ones(warm_dask):
+    b, tasks, want = warm_dask
+    lost, kept = list(b._actors)
+    b._actors[lost] = _LostActor()
+    b._loaded[lost] = set()
+    seen: list[int] = []
+    got = b.map(tasks, progress=seen.append)
+    assert _outcomes(got) == want
+    assert sum(seen) == len(tasks)  # every task counted once, whoever ran it
+    assert len(b._specs) == 1  # the lost chunk went as a task
+    assert b._looked == -math.inf  # the workers are looked at again on the next map
+    del b._actors[lost]  # as if its worker had come back under the same address
+    got = b.map(tasks)
+    assert _outcomes(got) == want
+    assert set(b._actors) == {lost, kept}  # a new actor for the worker without one
 
-    tasks = _tasks()
-    want = [(r.fitness, r.per_episode, r.metrics) for r in SerialBackend().map(tasks)]
-    with DaskBackend(workers=2) as b:
-        b.map(tasks)
-        os.kill(b.on_workers(os.getpid)[0], signal.SIGKILL)  # its nanny starts a new one
+
+@pytest.mark.slow
+def test_dask_backend_survives_a_killed_worker_and_uses_it_again_once_it_is_back(warm_dask):
+    b, tasks, want = warm_dask
+    os.kill(b.on_workers(os.getpid)[0], signal.SIGKILL)  # its nanny starts a new one
+    got = b.map(tasks)
+    assert _outcomes(got) == want
+    deadline = time.monotonic() + 60
+    while len(b._actors) < 2 and time.monotonic() < deadline:
+        time.sleep(0.5)
+        b._looked = -math.inf  # look now, not DASK_WORKERS_SECONDS later
         got = b.map(tasks)
-        assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
-        deadline = time.monotonic() + 60
-        while len(b._actors) < 2 and time.monotonic() < deadline:
-            time.sleep(0.5)
-            b._looked = -math.inf  # look now, not DASK_WORKERS_SECONDS later
-            got = b.map(tasks)
-            assert [(r.fitness, r.per_episode, r.metrics) for r in got] == want
-        assert len(b._actors) == 2 and b.workers == 2
+        assert _outcomes(got) == want
+    assert len(b._actors) == 2 and b.workers == 2
