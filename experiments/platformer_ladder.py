@@ -99,15 +99,33 @@ def retry(difficulty: int, seeds: list[int], options: LookaheadOptions, cache: P
     return out
 
 
+def config_kind(cfg: dict) -> str:
+    """The ladder's name for a run's config: its initial population (random or seeded, or
+    "greedy" for the greedy learner, or "greedy-actions" for it from the actions alone,
+    ``init = "actions"``), "-scouts" added with scouting climbs (``learner.scouts``) and
+    "-beamN" when they grow N behaviours a step (``learner.scout_beam``), "-polish" with a
+    polishing step (``learner.polish_steps``), plus "+predictive" when the env offered the
+    predictive conditions."""
+    init = cfg["population"]["init"]
+    learner = cfg.get("learner", {})
+    if learner.get("kind", "gp") == "greedy":
+        init = "greedy-actions" if init == "actions" else "greedy"
+        if learner.get("scouts", 0):
+            init += "-scouts"
+            if learner.get("scout_beam", 0):
+                init += f"-beam{learner['scout_beam']}"
+        if learner.get("polish_steps", 0):
+            init += "-polish"
+    if cfg["env"].get("predictive", False):
+        init += "+predictive"
+    return init
+
+
 def evolved(
     folders: list[Path], episodes: int
 ) -> dict[tuple[str, int], list[tuple[SuccessRate, int]]]:
-    """(initial population: random or seeded, or "greedy" for the greedy learner, or
-    "greedy-actions" for it from the actions alone (``init = "actions"``), "-scouts" added
-    with scouting climbs (``learner.scouts``), "-polish" with a polishing step
-    (``learner.polish_steps``), plus "+predictive" when the env offered the
-    predictive conditions; difficulty) -> the held-out success and the generations of each
-    run's best tree."""
+    """(:func:`config_kind`, difficulty) -> the held-out success and the generations of each
+    finished run's best tree."""
     groups: dict[tuple[str, int], list[tuple[SuccessRate, int]]] = {}
     for root in folders:
         for cfg_file in sorted(root.rglob("config.toml")):
@@ -119,16 +137,7 @@ def evolved(
                 continue  # unfinished
             env = build_env(cfg)
             rate = heldout_success(env, load(folder.path / "best.bt", env.vocabulary()), episodes)
-            init = cfg["population"]["init"]
-            if cfg.get("learner", {}).get("kind", "gp") == "greedy":
-                init = "greedy-actions" if init == "actions" else "greedy"
-                if cfg["learner"].get("scouts", 0):
-                    init += "-scouts"
-                if cfg["learner"].get("polish_steps", 0):
-                    init += "-polish"
-            if cfg["env"].get("predictive", False):
-                init += "+predictive"
-            key = (init, int(cfg["env"].get("difficulty", 2)))
+            key = (config_kind(cfg), int(cfg["env"].get("difficulty", 2)))
             groups.setdefault(key, []).append((rate, int(cfg["generations"])))
     return groups
 
@@ -146,7 +155,11 @@ LABELS = {
     "greedy-actions-scouts+predictive": "greedy learner from the actions, scouting climbs "
     "first, predictive (pooled [Wilson 95 %])",
     "greedy-actions-scouts-polish+predictive": "greedy learner from the actions, scouting "
-    "climbs first, the champion polished last, predictive: the default (pooled [Wilson 95 %])",
+    "climbs first, the champion polished last, predictive: the default before (pooled "
+    "[Wilson 95 %])",
+    "greedy-actions-scouts-beam1-polish+predictive": "greedy learner from the actions, 6 "
+    "scouting climbs of a beam of 1 first, the champion polished last, predictive: the "
+    "default (pooled [Wilson 95 %])",
 }
 
 

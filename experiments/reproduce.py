@@ -87,6 +87,11 @@ _BEFORE_POLISH = (
 )
 
 
+#: the settings of experiments/platformer.toml before its 6 scouts of beam 1 (3 of beam 2,
+#: 11 steps)
+_BEFORE_SCOUTS6 = ("generations=11", "learner.scouts=3", "learner.scout_beam=0")
+
+
 #: the polish's screen since it became the default (16 worst and 16 other levels)
 _POLISH_CONTRAST = ("learner.polish_screen=contrast", "learner.polish_screen_episodes=32")
 
@@ -100,12 +105,14 @@ def _platformer_default(
     *,
     before_scouts: bool = True,
     before_polish: bool = True,
+    before_scouts6: bool = True,
 ) -> Reference:
     """A study of experiments/platformer.toml with ``--set`` overrides; one made before the
-    config had scouting climbs (``before_scouts``) or its polishing step (``before_polish``)
-    turns them off first."""
+    config had scouting climbs (``before_scouts``), its polishing step (``before_polish``) or
+    its 6 scouts of beam 1 (``before_scouts6``) turns them off first."""
     sets = (*_BEFORE_SCOUTS, *sets) if before_scouts else sets
     sets = (*_BEFORE_POLISH, *sets) if before_polish else sets
+    sets = (*_BEFORE_SCOUTS6, *sets) if before_scouts6 else sets
     overrides = tuple(x for s in sets for x in ("--set", s))
     return Reference(
         about=about,
@@ -282,17 +289,29 @@ REFERENCES: dict[str, Reference] = {
         before_scouts=False,
     ),
     "platformer_polish_contrast_study": _platformer_default(
-        "the platformer default: 3 scouting climbs, climbs from the champion, and an 11th "
-        "step that polishes the champion alone on 200 levels of its own, its neighbours "
-        "screened on 16 of the champion's worst levels and 16 of its others "
-        "(learner.polish_steps = 1, polish_screen = 'contrast', polish_screen_episodes = 32): "
-        "experiments/platformer.toml, 10 seeds",
+        "the platformer default before its 6 scouts of beam 1: 3 scouting climbs, climbs from "
+        "the champion, and an 11th step that polishes the champion alone on 200 levels of its "
+        "own, its neighbours screened on 16 of the champion's worst levels and 16 of its others "
+        "(learner.polish_steps = 1, polish_screen = 'contrast', polish_screen_episodes = 32), "
+        "10 seeds",
         "platformer_polish_contrast_study",
         10,
         ("learner.polish_steps=1", *_POLISH_CONTRAST, "name=platformer_polish_contrast_ablation"),
         "about 75 min on 2 cores",
         before_scouts=False,
         before_polish=False,
+    ),
+    "platformer_scouts6_study": _platformer_default(
+        "the platformer default: 6 scouting climbs of 3 steps, each growing its best "
+        "behaviour (learner.scouts = 6, scout_beam = 1), climbs from the champion, and a 20th "
+        "step that polishes the champion: experiments/platformer.toml, 10 seeds",
+        "platformer_scouts6_study",
+        10,
+        ("name=platformer_scouts6_study",),
+        "about 75 min on 2 cores",
+        before_scouts=False,
+        before_polish=False,
+        before_scouts6=False,
     ),
     "platformer_polish2_ablation": _platformer_default(
         "the platformer default's ablation: its last 2 steps polish the champion (the 10th "
