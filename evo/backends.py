@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import multiprocessing
 import os
+import queue
 import signal
 import threading
 import time
@@ -346,8 +347,6 @@ class DaskBackend(Backend):
     ) -> bool:
         """Evaluate ``chunks`` on the actors into ``done``; False when an actor failed (the
         chunks it held are left ``None``)."""
-        import queue
-
         actors = self._evaluators()
         if not actors:
             return False
@@ -432,15 +431,11 @@ class DaskBackend(Backend):
             self._cluster.close()
 
 
-def evaluate_chunk(tasks: list[EvalTask]) -> list[EvalResult]:
-    """:func:`~evobt.evo.evaluation.evaluate_task` over ``tasks``, in order (one remote call)."""
-    return [evaluate_task(t) for t in tasks]
-
-
 def evaluate_packed(
     specs: tuple[EnvSpec, ...], items: list[tuple[int, str, tuple[int, ...]]]
 ) -> list[EvalResult]:
-    """:func:`evaluate_chunk` of tasks sent as (index into ``specs``, tree text, seeds)."""
+    """:func:`~evobt.evo.evaluation.evaluate_task` over tasks sent as (index into ``specs``,
+    tree text, seeds), in order (one remote call per chunk)."""
     return [evaluate_task(EvalTask(specs[i], text, seeds)) for i, text, seeds in items]
 
 
