@@ -83,21 +83,38 @@ def worker_init(parent_pid: int) -> None:
     pool): the worker exits when the process that started it dies, however it dies (SIGKILL
     included), and leaves Ctrl-C to that process, which stops the pool itself.
 
-    A daemon thread polls the parent pid (every :data:`PARENT_POLL_SECONDS`, on every
-    platform) and ends the worker when it has changed. (Linux's ``PR_SET_PDEATHSIG`` would be
+    A daemon thread polls (every :data:`PARENT_POLL_SECONDS`, on every platform) and ends the
+    worker when that process is gone: by its parent pid, which changes when the parent dies
+    (``fork`` and ``spawn``); under ``forkserver`` the worker's parent is the fork server, so
+    it asks whether ``parent_pid`` still exists. (Linux's ``PR_SET_PDEATHSIG`` would be
     quicker, but it fires when the *thread* that started the worker ends, which kills the
     workers of a pool created in a short-lived thread.) With the workers gone the
     ``resource_tracker`` sees its pipe close and exits too."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # a terminal's Ctrl-C: the parent stops us
-    if os.getppid() != parent_pid:  # the parent died before we got here
+    watch = _parent_changed if os.getppid() == parent_pid else _process_gone
+    if watch(parent_pid):  # the parent died before we got here
         os._exit(1)
-    threading.Thread(target=_watch_parent, args=(parent_pid,), daemon=True).start()
+    threading.Thread(target=_watch_parent, args=(parent_pid, watch), daemon=True).start()
 
 
-def _watch_parent(parent_pid: int) -> None:
+def _parent_changed(parent_pid: int) -> bool:
+    return os.getppid() != parent_pid
+
+
+def _process_gone(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)  # signal 0: only asks whether the process exists
+    except ProcessLookupError:
+        return True
+    except PermissionError:  # it exists (as another user's)
+        return False
+    return False
+
+
+def _watch_parent(parent_pid: int, gone: Callable[[int], bool]) -> None:
     while True:
         time.sleep(PARENT_POLL_SECONDS)
-        if os.getppid() != parent_pid:
+        if gone(parent_pid):
             os._exit(1)
 
 

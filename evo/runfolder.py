@@ -19,6 +19,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import os
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,6 +47,13 @@ PARETO = "pareto.csv"
 #: held (an exclusive lock, released when the process ends, however it ends) by the one
 #: process writing the folder
 LOCK = ".evobt.lock"
+#: the files written atomically (temp file, then rename) into a run folder
+_WRITTEN = frozenset(
+    {CONFIG, LOG, BEST, HALL_OF_FAME, PARETO, checkpoint.CHECKPOINT, "best.json", "best.xml"}
+    | {"best_simplified.bt", "failed_tree.bt", "failure.txt"}
+)
+#: the name of write_atomic's temp file for a file of the folder (tempfile.mkstemp's suffix)
+_TEMP_FILE = re.compile(r"^\.(.+)\.[a-z0-9_]{8}$")
 #: the columns of hall_of_fame.csv and pareto.csv
 RANK_FIELDS = ("rank", "fitness", "objective", "size", "tree")
 
@@ -141,6 +149,16 @@ class RunFolder:
         f.write(f"{os.getpid()}\n")
         f.flush()
         self._lock = f
+        self._remove_stale_temp_files()
+
+    def _remove_stale_temp_files(self) -> None:
+        """Delete what a writer killed in the middle of :func:`write_atomic` left: its temp
+        files (``.<name>.<8 characters>``) of this folder's own files. Only the process holding
+        the lock writes here, so none of them is in use."""
+        for p in self.path.iterdir():
+            m = _TEMP_FILE.match(p.name)
+            if m and m.group(1) in _WRITTEN and p.is_file():
+                p.unlink(missing_ok=True)
 
     def unlock(self) -> None:
         """Release :meth:`lock` (the end of the process releases it too)."""
@@ -187,6 +205,20 @@ class RunFolder:
                 {k: (float(v) if v != "" else float("nan")) for k, v in r.items()}
                 for r in csv.DictReader(f)
             ]
+
+    def logged_generations(self) -> int:
+        """How many generations ``log.csv`` has rows for (0 without a log)."""
+        path = self.path / LOG
+        if not path.is_file():
+            return 0
+        return max(0, len(path.read_text(encoding="utf-8").splitlines()) - 1)
+
+    def in_first_generation(self) -> bool:
+        """Whether the run was stopped before its first checkpoint: no checkpoint, and a log of
+        at most generation 0 (the log and best trees are written just before the checkpoint,
+        so a kill between them leaves generation 0 logged). Such a run starts again from
+        generation 0 and loses only the generation in flight."""
+        return not self.has_checkpoint() and self.logged_generations() <= 1
 
     def best_text(self) -> str:
         """The text of ``best.bt``."""

@@ -109,19 +109,39 @@ def plan_study(
 
 
 def run_one(spec: RunSpec) -> str:
-    """Run (or continue) one run of a study in this process; returns its run folder."""
+    """Run (or continue) one run of a study in this process; returns its run folder.
+
+    A folder that holds a run already is continued: from its checkpoint, or from generation 0
+    when the run was stopped before its first checkpoint (a kill in generation 0 loses only
+    that generation). It must be a run of this very config (``generations`` aside, which says
+    where to stop): a study run again into its folder with other settings is refused, naming
+    the folder, instead of reporting the old runs under the new settings."""
+    from evobt.evo.checkpoint import config_digest
     from evobt.evo.config import load_config
     from evobt.evo.engine import Evolution
-    from evobt.evo.runfolder import RunFolder
+    from evobt.evo.runfolder import CONFIG, RunFolder
 
+    cfg = load_config(spec.config, list(spec.overrides))
     d = Path(spec.run_dir)
-    if RunFolder(d).has_checkpoint():
-        cfg = load_config(spec.config, list(spec.overrides))
+    folder = RunFolder(d)
+    if (d / CONFIG).is_file():
+        if config_digest(folder.read_config()) != config_digest(cfg):
+            given = "".join(f" --set {o}" for o in spec.overrides[:-2])
+            raise FileExistsError(
+                f"{d} holds a run of other settings than {spec.config}{given}: "
+                "run the study as it was started (its study.json lists the configs and "
+                "overrides), or into a new --out"
+            )
+        if not (folder.has_checkpoint() or folder.in_first_generation()):
+            raise FileExistsError(
+                f"{d}: no checkpoint, but a log of {folder.logged_generations()} "
+                f"generation(s): the run cannot be continued; continue the study into a new "
+                f"--out, or start that run again with 'evobt resume --restart {d}'"
+            )
         evo = Evolution.resume(d, progress=False)
         evo.set_evaluation(backend="serial")
         evo.run(cfg["generations"])
         return str(d)
-    cfg = load_config(spec.config, list(spec.overrides))
     evo = Evolution(cfg, None, progress=False)
     evo.folder = RunFolder.create(cfg, d)  # claimed (locked) until the run ends
     evo.run()

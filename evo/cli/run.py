@@ -47,15 +47,15 @@ def _check_shortcuts(args: argparse.Namespace) -> None:
 def cmd_resume(args: argparse.Namespace) -> int:
     """Continue a run from its last checkpoint."""
     from evobt.evo.engine import Evolution
-    from evobt.evo.runfolder import LOG, RunFolder
+    from evobt.evo.runfolder import RunFolder
 
     _check_shortcuts(args)
     run_dir = Path(args.run_dir)
     if not run_dir.is_dir():
         raise UserError(f"{run_dir}: no such run folder")
     folder = RunFolder(run_dir)
-    if not folder.has_checkpoint() and (run_dir / LOG).is_file() and not args.restart:
-        n = max(0, len((run_dir / LOG).read_text(encoding="utf-8").splitlines()) - 1)
+    if not folder.has_checkpoint() and not folder.in_first_generation() and not args.restart:
+        n = folder.logged_generations()
         raise UserError(
             f"{run_dir}: no checkpoint, but a log of {n} generation(s): the run cannot be "
             f"continued. Run it into a new folder: evobt run {run_dir / 'config.toml'} --out "

@@ -42,6 +42,22 @@ def test_same_config_and_seed_give_the_same_log_on_every_backend(tmp_path):
     assert (serial / "best.bt").read_text() == (dask / "best.bt").read_text()
 
 
+@pytest.mark.parametrize("start_method", ["fork", "forkserver", "spawn"])
+def test_the_process_backend_runs_with_every_start_method_the_config_accepts(
+    tmp_path, start_method
+):
+    serial = run_toy(tmp_path, "serial", generations=2)
+    process = run_toy(
+        tmp_path,
+        start_method,
+        generations=2,
+        evaluation__backend="process",
+        evaluation__workers=2,
+        evaluation__start_method=start_method,
+    )
+    assert log_without_time(process) == log_without_time(serial)
+
+
 def test_another_seed_gives_another_run(tmp_path):
     a = run_toy(tmp_path, "a")
     b = run_toy(tmp_path, "b", seed=4)

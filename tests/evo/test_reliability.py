@@ -678,3 +678,31 @@ def test_stopping_a_pool_waits_for_its_manager_thread_so_exit_writes_to_no_close
     stop_pool(pool)
     assert not manager.is_alive()
     assert wakeup._closed
+
+
+def test_resume_of_a_run_killed_between_its_first_log_and_checkpoint_starts_it_again(
+    tmp_path, capsys
+):
+    from evobt.evo.cli.main import main
+
+    from .helpers import log_without_time
+
+    whole = run_toy(tmp_path, "whole", generations=2)
+    d = run_toy(tmp_path, generations=0)  # generation 0 logged, then its checkpoint
+    (d / "checkpoint.json").unlink()  # as a kill between the two leaves it
+    assert main(["resume", str(d), "-q", "--generations", "2"]) == 0
+    assert "no checkpoint yet: starting it from generation 0" in capsys.readouterr().err
+    assert log_without_time(d) == log_without_time(whole)
+
+
+def test_a_resume_removes_the_temp_files_a_killed_write_left_and_nothing_else(tmp_path):
+    d = run_toy(tmp_path, generations=1)
+    stale = [d / ".checkpoint.json.k3j_9x0q", d / ".log.csv.abcdefgh", d / ".best.bt.0a1b2c3d"]
+    for p in stale:
+        p.write_text("half a file")
+    kept = [d / ".notes.txt.abcdefgh", d / ".log.csv.short", d / "my.log.csv.abcdefgh"]
+    for p in kept:
+        p.write_text("the user's")
+    Evolution.resume(d, progress=False).run(2)
+    assert not [p for p in stale if p.exists()]
+    assert all(p.read_text() == "the user's" for p in kept)

@@ -134,3 +134,42 @@ def test_a_reference_tree_of_another_env_is_refused_before_any_run(tmp_path, cap
     err = capsys.readouterr().err
     assert "--reference: leaf 'enemy_in_cell_13'" in err and "Traceback" not in err
     assert not (out / "ref").exists()  # refused before the runs, not after them
+
+
+def _study_args(cfg, out, *more):
+    return ["study", str(cfg), "--seeds", "1", "--out", str(out), "--workers", "1", "-q", *more]
+
+
+def test_a_study_killed_in_a_runs_first_generation_continues_when_run_again(tmp_path):
+    from evobt.evo.runfolder import RunFolder
+
+    cfg = write_config(tmp_path, "toy", size=8, generations=2)
+    assert main(_study_args(cfg, tmp_path / "whole")) == 0
+    out = tmp_path / "killed"
+    assert main(_study_args(cfg, out)) == 0
+    run = out / "toy" / "seed-5"
+    # as a kill leaves it in generation 0: the config written, the first checkpoint not yet
+    # (first with nothing else, then with generation 0 logged)
+    for keep in ((), ("log.csv", "best.bt")):
+        for p in run.iterdir():
+            if p.name not in ("config.toml", ".evobt.lock", *keep):
+                p.unlink()
+        if keep:
+            (run / "log.csv").write_text(
+                "\n".join((run / "log.csv").read_text().splitlines()[:2]) + "\n"
+            )
+        assert RunFolder(run).in_first_generation()
+        assert main(_study_args(cfg, out)) == 0
+        assert log_without_time(run) == log_without_time(tmp_path / "whole" / "toy" / "seed-5")
+
+
+def test_a_study_run_again_with_other_settings_is_refused_naming_the_folder(tmp_path, capsys):
+    cfg = write_config(tmp_path, "toy", size=8)
+    out = tmp_path / "study"
+    assert main(_study_args(cfg, out)) == 0
+    capsys.readouterr()
+    assert main(_study_args(cfg, out, "--set", "population.size=12")) == 2
+    err = capsys.readouterr().err
+    assert f"{out / 'toy' / 'seed-5'} holds a run of other settings" in err
+    assert "--set population.size=12" in err and "study.json" in err
+    assert main(_study_args(cfg, out, "--generations", "2")) == 0  # more generations: continued
