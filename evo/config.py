@@ -445,7 +445,8 @@ def parse_value(text: str) -> Any:
 
 
 def apply_override(cfg: dict[str, Any], assignment: str) -> None:
-    """Apply one ``dotted.key=value`` override (value in TOML syntax; bare words are strings)."""
+    """Apply one ``dotted.key=value`` override (value in TOML syntax; bare words are strings;
+    an inline table is merged into the table it names, as a config file's table is)."""
     if "=" not in assignment:
         raise ConfigError(
             f"--set {assignment!r}: expected key=value, e.g. --set population.size=60"
@@ -459,7 +460,12 @@ def apply_override(cfg: dict[str, Any], assignment: str) -> None:
         if not isinstance(node[p], dict):
             raise ConfigError(f"--set {key}: '{p}' is not a table")
         node = node[p]
-    node[parts[-1]] = parse_value(raw.strip())
+    value = parse_value(raw.strip())
+    old = node.get(parts[-1])
+    if isinstance(value, dict) and isinstance(old, dict):
+        _merge(old, value)  # as a table of a config file: the keys it leaves out keep theirs
+    else:
+        node[parts[-1]] = value
 
 
 _RUN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*\Z")

@@ -34,7 +34,9 @@ def cmd_show(args: argparse.Namespace) -> int:
 
         doc = load_xml_tree(args.tree, vocab, tree_id=args.tree_id)
         if args.format == "xml":
-            return _write(args, to_xml(doc.tree, vocab, ports=doc.ports, model=doc.model))
+            # ports only from an XML input (the one format that has them)
+            ports = doc.ports if doc.ports else None
+            return _write(args, to_xml(doc.tree, vocab, ports=ports, model=doc.model))
         tree = doc.tree
     else:  # text and JSON would drop ports: refused there
         tree = load_tree(args.tree, vocab, tree_id=args.tree_id)

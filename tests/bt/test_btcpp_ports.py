@@ -184,3 +184,16 @@ def test_show_keeps_ports_and_model_in_xml_and_refuses_to_drop_them(tmp_path, ca
     assert "MoveTo" in capsys.readouterr().out
     assert main(["show", str(f), "--format", "text"]) == 2  # text would drop the ports
     assert "are not kept by from_xml/load" in capsys.readouterr().err
+
+
+def test_show_writes_xml_of_a_text_or_json_tree(tmp_path, capsys):
+    text = "(? (-> object_at_goal done) (-> move_to_object grasp_object))"
+    (tmp_path / "t.bt").write_text(text)
+    assert (
+        main(["show", str(tmp_path / "t.bt"), "--format", "json", "-o", str(tmp_path / "t.json")])
+        == 0
+    )
+    for given in (text, str(tmp_path / "t.bt"), str(tmp_path / "t.json")):
+        capsys.readouterr()
+        assert main(["show", given, "--format", "xml"]) == 0, capsys.readouterr().err
+        assert from_xml(capsys.readouterr().out) == parse(text)

@@ -46,6 +46,26 @@ def test_set_overrides_any_key_with_toml_values():
         apply_override(cfg, "population.size")
 
 
+@pytest.mark.parametrize(
+    "table",
+    ["variation.mutation_weights={uniform=3}", 'selection={mode="nsga2"}', "population={size=8}"],
+)
+def test_an_inline_table_given_with_set_merges_as_the_same_table_in_the_file_does(tmp_path, table):
+    key, _, value = table.partition("=")
+    f = tmp_path / "c.toml"
+    f.write_text('name = "x"\n')
+    g = tmp_path / "g.toml"
+    *parents, last = key.split(".")
+    g.write_text(
+        f"name = \"x\"\n[{'.'.join(parents)}]\n{last} = {value}\n"
+        if parents
+        else f"name = \"x\"\n{key} = {value}\n"
+    )
+    assert load_config(f, [table]) == load_config(g) != load_config(f)
+    with pytest.raises(ConfigError, match="with --set.*'population.sise'"):
+        load_config(f, ["population={sise=8}"])
+
+
 def test_override_is_validated_like_the_file(tmp_path):
     f = tmp_path / "c.toml"
     f.write_text("seed = 1\n")
