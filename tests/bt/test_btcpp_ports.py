@@ -193,7 +193,7 @@ def test_show_writes_xml_of_a_text_or_json_tree(tmp_path, capsys):
         main(["show", str(tmp_path / "t.bt"), "--format", "json", "-o", str(tmp_path / "t.json")])
         == 0
     )
-    for given in (text, str(tmp_path / "t.bt"), str(tmp_path / "t.json")):
+    for source in (text, str(tmp_path / "t.bt"), str(tmp_path / "t.json")):
         capsys.readouterr()
-        assert main(["show", given, "--format", "xml"]) == 0, capsys.readouterr().err
+        assert main(["show", source, "--format", "xml"]) == 0, capsys.readouterr().err
         assert from_xml(capsys.readouterr().out) == parse(text)
