@@ -57,9 +57,9 @@ def test_an_inline_table_given_with_set_merges_as_the_same_table_in_the_file_doe
     g = tmp_path / "g.toml"
     *parents, last = key.split(".")
     g.write_text(
-        f"name = \"x\"\n[{'.'.join(parents)}]\n{last} = {value}\n"
+        f'name = "x"\n[{".".join(parents)}]\n{last} = {value}\n'
         if parents
-        else f"name = \"x\"\n{key} = {value}\n"
+        else f'name = "x"\n{key} = {value}\n'
     )
     assert load_config(f, [table]) == load_config(g) != load_config(f)
     with pytest.raises(ConfigError, match="with --set.*'population.sise'"):
