@@ -198,13 +198,31 @@ class RunFolder:
         return resolve(raw, source=str(path))
 
     def read_log(self) -> list[dict[str, float]]:
-        """The log as a list of rows of floats (empty cells are NaN)."""
+        """The log as a list of rows of floats (empty cells are NaN). A row that is not one
+        number per column raises ValueError naming the file, the line and the column."""
         path = self.require(LOG)
+        rows = []
         with open(path, newline="", encoding="utf-8") as f:
-            return [
-                {k: (float(v) if v != "" else float("nan")) for k, v in r.items()}
-                for r in csv.DictReader(f)
-            ]
+            reader = csv.DictReader(f)
+            for r in reader:
+                line = reader.line_num
+                if None in r or None in r.values():  # more or fewer cells than the header
+                    n = sum(v is not None for k, v in r.items() if k is not None)
+                    n += len(r.get(None) or ())
+                    raise ValueError(
+                        f"{path}:{line}: {n} cells, but the header names "
+                        f"{len(reader.fieldnames or ())} columns"
+                    )
+                row = {}
+                for k, v in r.items():
+                    try:
+                        row[k] = float(v) if v != "" else float("nan")
+                    except ValueError:
+                        raise ValueError(
+                            f"{path}:{line}: column {k!r} = {v!r}: expected a number"
+                        ) from None
+                rows.append(row)
+        return rows
 
     def logged_generations(self) -> int:
         """How many generations ``log.csv`` has rows for (0 without a log)."""

@@ -60,10 +60,7 @@ def load_run(run_dir: str | Path, label: str | None = None) -> RunLog:
         raise FileNotFoundError(f"{path}: no such run folder")
     folder = RunFolder(path)
     folder.require(LOG, made_by=True, hint=True)
-    try:
-        rows = folder.read_log()
-    except ValueError as e:
-        raise ValueError(f"{path / LOG}: unreadable ({e})") from None
+    rows = folder.read_log()  # a bad row: ValueError naming the file, line and column
     if not rows:
         raise ValueError(f"{path / LOG}: no generation logged yet")
     missing = [k for k in _NEEDED if k not in rows[0]]

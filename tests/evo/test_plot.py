@@ -1,3 +1,4 @@
+import re
 from pathlib import Path
 
 import numpy as np
@@ -121,3 +122,32 @@ def test_a_study_folder_given_to_plot_names_its_run_folders(toy_runs, capsys):
     root = toy_runs[0].parent
     assert main(["plot", str(root)]) == 2
     assert "It holds run folders" in capsys.readouterr().err
+
+
+CELLS = r"log\.csv:3: \d+ cells, but the header names \d+ columns"
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (
+            lambda rows: rows[:-1] + [rows[-1].rsplit(",", 2)[0]],
+            r"log\.csv:3: \d+ cells, but the header names",
+        ),
+        (
+            lambda rows: rows[:-1] + [rows[-1] + ",7,8"],
+            r"log\.csv:3: \d+ cells, but the header names",
+        ),
+        (
+            lambda rows: rows[:-1] + ["x," + rows[-1].split(",", 1)[1]],
+            r"log\.csv:3: column '\w+' = 'x': expected a number",
+        ),
+    ],
+    ids=["cells missing", "cells too many", "not a number"],
+)
+def test_a_log_edited_by_hand_is_refused_naming_its_line(tmp_path, capsys, edit, message):
+    d = run_toy(tmp_path, generations=1)
+    rows = (d / "log.csv").read_text().splitlines()
+    (d / "log.csv").write_text("\n".join(edit(rows)) + "\n")
+    assert main(["plot", str(d), "-o", str(tmp_path / "f.png")]) == 2
+    assert re.search(message, capsys.readouterr().err)
