@@ -276,6 +276,10 @@ def _root_status(trace: list[tuple[int, Status]]) -> str:
     return "-"
 
 
+#: the most pixels of frames a replay keeps for its GIF (3 bytes each: about 3 GB)
+MAX_REPLAY_PIXELS = 1_000_000_000
+
+
 def replay(
     tree: Node,
     env: BTEnv,
@@ -310,6 +314,14 @@ def replay(
 
     def keep(frame: Image.Image) -> None:
         frames.append(frame)
+        kept = len(frames) * frame.size[0] * frame.size[1]
+        if out_path is not None and kept > MAX_REPLAY_PIXELS:
+            raise ValueError(
+                f"the replay's frames would take more than {MAX_REPLAY_PIXELS // 10**6:,} Mpx "
+                f"of memory ({len(frames)} frames of {frame.size[0]} x {frame.size[1]} px so "
+                f"far, all kept until the GIF is written): take a frame every more ticks "
+                f"(--every, now {every}) or a smaller --width/--height"
+            )
         if on_frame is not None:
             on_frame(frame)
 

@@ -103,3 +103,16 @@ def positive(text: str) -> int:
     if v < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {v}")
     return v
+
+
+def int_between(lo: int, hi: int) -> Callable[[str], int]:
+    """argparse type: an integer in ``lo..hi``."""
+
+    def check(text: str) -> int:
+        v = int(text)
+        if not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"must be in {lo}..{hi}, got {v}")
+        return v
+
+    check.__name__ = "int"  # argparse names the type in "invalid int value"
+    return check

@@ -7,7 +7,14 @@ import sys
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
-from evobt.evo.cli.common import EXIT_FAILED, add_env_args, env_options, interrupted, positive
+from evobt.evo.cli.common import (
+    EXIT_FAILED,
+    add_env_args,
+    env_options,
+    int_between,
+    interrupted,
+    positive,
+)
 from evobt.evo.cli.common import echo as common_echo
 from evobt.evo.inputs import UserError, load_tree
 
@@ -189,8 +196,9 @@ def _add_replay(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--show", action="store_true", help="show a live window (needs a display)")
     r.add_argument("--fps", type=float, help="frames per second (default: real time)")
     r.add_argument("--every", type=positive, default=1, help="a frame every K ticks")
-    r.add_argument("--width", type=positive, default=480, help="world frame width (px)")
-    r.add_argument("--height", type=positive, default=270, help="world frame height (px)")
+    frame = int_between(16, 4096)  # and the frames' memory is bounded (replay.MAX_REPLAY_PIXELS)
+    r.add_argument("--width", type=frame, default=480, help="world frame width (px, 16..4096)")
+    r.add_argument("--height", type=frame, default=270, help="world frame height (px, 16..4096)")
     r.add_argument(
         "--tree-scale",
         type=float,

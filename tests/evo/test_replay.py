@@ -227,3 +227,18 @@ def test_the_platformer_has_a_legend_and_an_env_without_one_gets_none():
     assert world_legend(make("platformer")) == render.LEGEND
     assert "player" in render.LEGEND[0][0]
     assert world_legend(ToyEnv()) == ()
+
+
+def test_replay_frame_sizes_and_the_frames_memory_are_bounded(tmp_path, capsys, monkeypatch):
+    import evobt.evo.analysis.replay as replay_mod
+
+    out = str(tmp_path / "r.gif")
+    with pytest.raises(SystemExit):  # argparse: exit 2 with the flag's message
+        main(["replay", "(-> move_to_goal)", "--env", "fetch", "-o", out, "--width", "100000"])
+    assert "--width: must be in 16..4096, got 100000" in capsys.readouterr().err
+    monkeypatch.setattr(replay_mod, "MAX_REPLAY_PIXELS", 3 * 480 * 270)
+    args = ["replay", "(-> move_to_goal)", "--env", "fetch", "-o", out]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "Mpx of memory" in err and "--every, now 1" in err and "Traceback" not in err
+    assert not (tmp_path / "r.gif").exists()
