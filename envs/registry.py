@@ -34,6 +34,11 @@ def env_class(name: str) -> type[BTEnv]:
             cls = getattr(importlib.import_module(module), cls_name)
         except (ImportError, AttributeError) as e:
             raise ValueError(f"environment {name!r} cannot be imported: {e}") from None
+        except Exception as e:  # the module itself fails: a syntax error, an error it raises
+            raise ValueError(
+                f"environment {name!r} cannot be imported: importing {module} raised "
+                f"{type(e).__name__}: {e}"
+            ) from None
         if not (isinstance(cls, type) and issubclass(cls, BTEnv)):
             raise ValueError(f"environment {name!r} is not a BTEnv subclass")
         return cls

@@ -27,13 +27,18 @@ def make_env(
     label: str | None = None,
 ) -> BTEnv:
     """Environment ``name`` built with ``options``; an option error (TypeError/ValueError)
-    becomes ``error(f"{label}: {message}")``, ``label`` defaulting to ``environment 'name'``."""
+    becomes ``error(f"{label}: {message}")``, ``label`` defaulting to ``environment 'name'``,
+    and so does any other error of its constructor (an environment of the user's own), with
+    the error's type named."""
     from evobt.envs.registry import make
 
+    where = label or f"environment {name!r}"
     try:
         return make(name, **options)
     except (TypeError, ValueError) as e:
-        raise error(f"{label or f'environment {name!r}'}: {e}") from None
+        raise error(f"{where}: {e}") from None
+    except Exception as e:
+        raise error(f"{where}: its constructor raised {type(e).__name__}: {e}") from None
 
 
 def load_tree(arg: str, vocabulary: Vocabulary | None = None, tree_id: str | None = None) -> Node:

@@ -128,6 +128,35 @@ def test_check_env_passes_a_built_in_env_and_names_what_a_plug_in_lacks(capsys):
 
 
 @pytest.mark.parametrize(
+    ("source", "message"),
+    [
+        ("class X(:\n    pass\n", "importing bad_env_mod raised SyntaxError"),
+        ('raise RuntimeError("boom")\n', "importing bad_env_mod raised RuntimeError: boom"),
+        (
+            "from evobt.envs.fetch.env import FetchEnv\nclass X(FetchEnv):\n    def __init__(self):\n"
+            '        raise KeyError("setting")\n',
+            "its constructor raised KeyError: 'setting'",
+        ),
+    ],
+    ids=["syntax error", "error at import", "error in the constructor"],
+)
+def test_an_env_of_ones_own_that_fails_to_load_is_one_line_not_a_traceback(
+    tmp_path, monkeypatch, capsys, source, message
+):
+    from evobt.evo.cli import main
+
+    (tmp_path / "bad_env_mod.py").write_text(source)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    # check-env reports an error of the constructor as a problem of the env (exit 1)
+    commands = ["vocab"] if "constructor" in message else ["check-env", "vocab"]
+    for command in commands:
+        monkeypatch.delitem(sys.modules, "bad_env_mod", raising=False)
+        assert main([command, "bad_env_mod:X"]) == 2
+        err = capsys.readouterr().err
+        assert message in err and "'bad_env_mod:X'" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize(
     ("args", "message"),
     [
         (["eval", "--agent", "lookahead", "--env", "fetch"], "plays the platformer"),
