@@ -133,8 +133,8 @@ def test_check_env_passes_a_built_in_env_and_names_what_a_plug_in_lacks(capsys):
         ("class X(:\n    pass\n", "importing bad_env_mod raised SyntaxError"),
         ('raise RuntimeError("boom")\n', "importing bad_env_mod raised RuntimeError: boom"),
         (
-            "from evobt.envs.fetch.env import FetchEnv\nclass X(FetchEnv):\n    def __init__(self):\n"
-            '        raise KeyError("setting")\n',
+            "from evobt.envs.fetch.env import FetchEnv\nclass X(FetchEnv):\n"
+            '    def __init__(self):\n        raise KeyError("setting")\n',
             "its constructor raised KeyError: 'setting'",
         ),
     ],
