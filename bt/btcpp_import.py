@@ -36,6 +36,7 @@ from xml.sax.saxutils import escape, quoteattr
 from evobt.bt.btcpp_names import decode_name, encode_name
 from evobt.bt.errors import TreeError, UnknownLeafError, did_you_mean
 from evobt.bt.nodes import (
+    MAX_TREE_NODES,
     AlwaysFailure,
     AlwaysSuccess,
     Fallback,
@@ -325,6 +326,7 @@ class _Builder:
         self.inlining: list[str] = []
         #: per inlined subtree: whether it was included with _autoremap="true"
         self.autoremap: list[bool] = []
+        self.nodes = 0  # built so far: a <SubTree> used twice per level doubles per level
 
     def tree(self, bt_el: _Element) -> _Built:
         if len(bt_el.children) != 1:
@@ -334,6 +336,12 @@ class _Builder:
     def build(self, el: _Element, level: int) -> _Built:
         if level > MAX_NESTING:
             raise el.error(f"trees nested deeper than {MAX_NESTING} levels are not supported")
+        self.nodes += 1
+        if self.nodes > MAX_TREE_NODES:
+            raise el.error(
+                f"the tree has more than {MAX_TREE_NODES:,} nodes with its <SubTree>s inlined: "
+                "not supported"
+            )
         tag = el.tag
         self.check_scripts(el)
         if tag == "SubTree":

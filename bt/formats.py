@@ -11,6 +11,7 @@ Every format is declared once, in :data:`FORMATS`: ``text`` (S-expressions,
 from __future__ import annotations
 
 import os
+import stat
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,7 @@ from evobt.bt.btcpp_xml import XmlTree, from_xml, read_xml, to_xml
 from evobt.bt.dot import to_dot
 from evobt.bt.errors import TreeError
 from evobt.bt.json_format import from_json, to_json
-from evobt.bt.nodes import Node
+from evobt.bt.nodes import MAX_TREE_NODES, Node, size
 from evobt.bt.text import parse, to_text
 from evobt.bt.vocabulary import Vocabulary, check_vocabulary
 
@@ -105,6 +106,49 @@ def _looks_like_path(s: str) -> bool:
     return os.path.exists(s) or Path(s).suffix.lower() in SUFFIX_FORMATS or os.sep in s
 
 
+#: the largest tree file read (bytes): far more than any tree of MAX_TREE_NODES nodes
+MAX_TREE_FILE_BYTES = 16 * 2**20
+
+
+def _read_file(path: Path) -> str:
+    """The text of the file at ``path``, read once (a pipe or ``/dev/stdin`` works; a FIFO
+    that nothing writes to reads as empty instead of waiting forever) and at most
+    :data:`MAX_TREE_FILE_BYTES` long."""
+    source = str(path)
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise TreeError("no such file", source=source) from None
+    except OSError as e:
+        raise TreeError(f"cannot read file: {e.strerror or e}", source=source) from None
+    try:
+        if stat.S_ISDIR(os.fstat(fd).st_mode):
+            raise TreeError("a folder, not a tree file", source=source)
+        os.set_blocking(fd, True)  # opened without waiting for a writer; now read it all
+        chunks, left = [], MAX_TREE_FILE_BYTES + 1
+        while left > 0:
+            chunk = os.read(fd, min(left, 1 << 20))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            left -= len(chunk)
+    except OSError as e:
+        raise TreeError(f"cannot read file: {e.strerror or e}", source=source) from None
+    finally:
+        os.close(fd)
+    data = b"".join(chunks)
+    if len(data) > MAX_TREE_FILE_BYTES:
+        raise TreeError(
+            f"larger than {MAX_TREE_FILE_BYTES // 2**20} MB: not a tree file (a tree has at "
+            f"most {MAX_TREE_NODES:,} nodes)",
+            source=source,
+        )
+    try:
+        return data.decode("utf-8-sig")  # a UTF-8 BOM is accepted
+    except UnicodeDecodeError as e:
+        raise TreeError(f"cannot read file: not UTF-8 text ({e})", source=source) from None
+
+
 def _read(
     text_or_path: str | os.PathLike[str], fmt: str | None
 ) -> tuple[str, str, str, Path | None]:
@@ -113,17 +157,20 @@ def _read(
         raise ValueError(f"cannot load format {fmt!r}: expected one of {', '.join(LOAD_FORMATS)}")
     if isinstance(text_or_path, os.PathLike) or _looks_like_path(str(text_or_path)):
         path = Path(text_or_path)
-        source = str(path)
-        try:
-            content = path.read_text(encoding="utf-8-sig")  # a UTF-8 BOM is accepted
-        except FileNotFoundError:
-            raise TreeError("no such file", source=source) from None
-        except (OSError, UnicodeDecodeError) as e:
-            raise TreeError(f"cannot read file: {e}", source=source) from None
+        content = _read_file(path)
         kind = fmt or SUFFIX_FORMATS.get(path.suffix.lower()) or detect_format(content)
-        return content, source, kind, path
+        return content, str(path), kind, path
     content = str(text_or_path).removeprefix("\ufeff")
     return content, "<text>", fmt or detect_format(content), None
+
+
+def _checked_size(tree: Node, source: str) -> Node:
+    n = size(tree)
+    if n > MAX_TREE_NODES:
+        raise TreeError(
+            f"a tree of {n:,} nodes: at most {MAX_TREE_NODES:,} are supported", source=source
+        )
+    return tree
 
 
 def load(
@@ -138,12 +185,19 @@ def load(
     A ``Path``, or a string naming an existing file (or ending in .bt/.txt/.json/.xml), is read
     as a file whose suffix gives the format (unknown suffix: detected from the content);
     any other string is parsed directly, its format detected from the content. ``fmt`` forces
-    one of :data:`LOAD_FORMATS`. Every problem (missing file, bad syntax, unknown leaf) raises
-    :class:`TreeError` naming the file (or ``<text>``), line and column where known.
+    one of :data:`LOAD_FORMATS`. Every problem (missing file, bad syntax, unknown leaf, a tree
+    of more than :data:`~evobt.bt.nodes.MAX_TREE_NODES` nodes) raises :class:`TreeError`
+    naming the file (or ``<text>``), line and column where known.
     ``tree_id`` names the ``<BehaviorTree>`` of an XML file with several (other formats: an
     error). XML leaves with ports are refused (:func:`load_xml_tree` keeps them)."""
     check_vocabulary(vocabulary)
-    content, source, kind, path = _read(text_or_path, fmt)
+    return _load_read(_read(text_or_path, fmt), vocabulary, tree_id)
+
+
+def _load_read(
+    read: tuple[str, str, str, Path | None], vocabulary: Vocabulary | None, tree_id: str | None
+) -> Node:
+    content, source, kind, path = read
     options: dict[str, Any] = {"path": path} if kind == "xml" else {}
     if tree_id is not None:
         if kind != "xml":
@@ -152,7 +206,7 @@ def load(
     loader = FORMATS[kind].load
     if loader is None:  # pragma: no cover - every suffix and detection names a loadable format
         raise ValueError(f"cannot load format {kind!r}")
-    return loader(content, vocabulary, source, options)
+    return _checked_size(loader(content, vocabulary, source, options), source)
 
 
 def load_xml_tree(
@@ -165,7 +219,10 @@ def load_xml_tree(
     entries (:func:`evobt.bt.btcpp_xml.read_xml`); other formats give an :class:`XmlTree`
     without them."""
     check_vocabulary(vocabulary)
-    content, source, kind, path = _read(text_or_path, None)
+    read = _read(text_or_path, None)  # read once: a pipe cannot be read again
+    content, source, kind, path = read
     if kind != "xml":
-        return XmlTree(load(text_or_path, vocabulary, tree_id=tree_id))
-    return read_xml(content, vocabulary, source=source, path=path, tree_id=tree_id)
+        return XmlTree(_load_read(read, vocabulary, tree_id))
+    doc = read_xml(content, vocabulary, source=source, path=path, tree_id=tree_id)
+    _checked_size(doc.tree, source)
+    return doc

@@ -234,6 +234,10 @@ class ForceFailure(_Decorator):
     keyword: ClassVar[str] = "force-failure"
 
 
+#: the most nodes of a tree read from a file or a text (an evolved tree has at most
+#: ``variation.max_size``, itself at most 10,000): a tree is compiled to run it, about 24 KB per
+#: node, so a larger one would take gigabytes
+MAX_TREE_NODES = 20_000
 #: the largest count of a Repeat or Retry: one tick may run the child this many times (and
 #: nested counted nodes multiply), so the count is bounded to keep a tick short
 MAX_COUNT = 1000

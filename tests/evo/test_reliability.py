@@ -360,11 +360,11 @@ def test_a_huge_tree_is_refused_as_png_in_one_line_naming_its_size(tmp_path, cap
     from evobt.evo.cli.main import main
 
     tree = tmp_path / "huge.bt"
-    tree.write_text("(-> " + " ".join(["object_in_gripper"] * 200_000) + ")")
+    tree.write_text("(-> " + " ".join(["object_in_gripper"] * 15_000) + ")")  # loads: < 20,000
     out = tmp_path / "huge.png"
     assert main(["show", str(tree), "--env", "fetch", "--format", "png", "-o", str(out)]) == 2
     err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0 and "200001 nodes is too large to draw" in err
+    assert err.count("\n") == 0 and "15001 nodes is too large to draw" in err
     assert not out.exists()
 
 

@@ -1,0 +1,66 @@
+"""Reading a tree is bounded: its size in nodes, its file in bytes, and a file that is no
+regular file (a folder, a FIFO, /dev/zero, a pipe) is read once or refused, never waited on."""
+
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+from evobt.bt import TreeError
+from evobt.bt.formats import MAX_TREE_FILE_BYTES, load, load_xml_tree
+from evobt.bt.nodes import MAX_TREE_NODES
+
+
+def test_a_tree_of_more_nodes_than_supported_is_refused_in_every_format(tmp_path):
+    leaves = " ".join(["a"] * MAX_TREE_NODES)
+    (tmp_path / "big.bt").write_text(f"(-> {leaves})")
+    with pytest.raises(TreeError, match=r"big\.bt: a tree of 20,001 nodes: at most 20,000"):
+        load(tmp_path / "big.bt")
+    assert len(load(f"(-> {' '.join(['a'] * (MAX_TREE_NODES - 1))})").children) == 19_999
+    with pytest.raises(TreeError, match="at most 20,000"):
+        load_xml_tree(tmp_path / "big.bt")
+
+
+def test_subtrees_used_twice_per_level_are_refused_before_they_blow_up(tmp_path):
+    trees = "".join(
+        f'<BehaviorTree ID="T{i}"><Sequence><SubTree ID="T{i + 1}"/><SubTree ID="T{i + 1}"/>'
+        "</Sequence></BehaviorTree>"
+        for i in range(40)
+    )
+    xml = (
+        f'<root BTCPP_format="4" main_tree_to_execute="T0">{trees}'
+        '<BehaviorTree ID="T40"><a/></BehaviorTree></root>'
+    )
+    (tmp_path / "fan.xml").write_text(xml)
+    t0 = time.perf_counter()
+    with pytest.raises(TreeError, match="more than 20,000 nodes with its <SubTree>s inlined"):
+        load(tmp_path / "fan.xml")
+    assert time.perf_counter() - t0 < 30  # 2**40 leaves otherwise
+
+
+def test_a_file_larger_than_any_tree_is_refused_unread(tmp_path):
+    with pytest.raises(TreeError, match=r"/dev/zero: larger than 16 MB: not a tree file"):
+        load("/dev/zero", fmt="text")
+    assert MAX_TREE_FILE_BYTES == 16 * 2**20
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="POSIX FIFOs")
+def test_a_fifo_nothing_writes_to_reads_as_empty_and_a_folder_is_named(tmp_path):
+    os.mkfifo(tmp_path / "f.bt")
+    with pytest.raises(TreeError, match=r"f\.bt.*empty"):
+        load(tmp_path / "f.bt")
+    with pytest.raises(TreeError, match="a folder, not a tree file"):
+        load(str(tmp_path) + "/")
+
+
+def test_show_reads_a_tree_from_a_pipe_once():
+    out = subprocess.run(
+        [sys.executable, "-m", "evobt.evo.cli", "show", "/dev/stdin"],
+        input="(-> a (? b c))",
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["→", "├──", "a", "└──", "?", "├──", "b", "└──", "c"]
