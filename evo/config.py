@@ -676,6 +676,8 @@ def read_toml(path: str | Path) -> dict[str, Any]:
         raise ConfigError(f"{p}: not UTF-8 text ({e})") from None
     except tomllib.TOMLDecodeError as e:
         raise ConfigError(f"{p}: invalid TOML: {e}") from None
+    except OSError as e:  # unreadable: permissions, a FIFO's error, ...
+        raise ConfigError(f"{p}: cannot read the config file: {e.strerror or e}") from None
 
 
 def load_config(path: str | Path, overrides: Iterable[str] = ()) -> dict[str, Any]:

@@ -31,7 +31,7 @@ from evobt.bt.simplify import simplify
 from evobt.bt.text import to_text
 from evobt.evo import checkpoint
 from evobt.evo.checkpoint import write_atomic
-from evobt.evo.config import ConfigError, resolve, to_toml
+from evobt.evo.config import ConfigError, read_toml, resolve, to_toml
 from evobt.evo.tables import csv_text
 
 if TYPE_CHECKING:
@@ -188,14 +188,8 @@ class RunFolder:
 
     def read_config(self) -> dict[str, Any]:
         """The resolved config the run was started with."""
-        import tomllib
-
         path = self.require(CONFIG, ConfigError)
-        try:
-            raw = tomllib.loads(path.read_text(encoding="utf-8"))
-        except tomllib.TOMLDecodeError as e:
-            raise ConfigError(f"{path}: invalid TOML: {e}") from None
-        return resolve(raw, source=str(path))
+        return resolve(read_toml(path), source=str(path))
 
     def read_log(self) -> list[dict[str, float]]:
         """The log as a list of rows of floats (empty cells are NaN). A row that is not one

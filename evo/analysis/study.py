@@ -28,8 +28,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from evobt.bt.formats import load
 from evobt.bt.nodes import Node, size
-from evobt.bt.text import parse
 from evobt.evo.analysis.success import SuccessRate, heldout_success, pooled
 from evobt.evo.backends import process_pool, stop_pool
 from evobt.evo.engine import build_env
@@ -182,11 +182,11 @@ def run_row(spec: RunSpec, threshold: float | None, success_episodes: int = 0) -
     run had one; ``success_episodes`` > 0 plays it on that many held-out episodes."""
     from evobt.bt.simplify import simplify
     from evobt.evo.analysis.plot import load_run
-    from evobt.evo.runfolder import RunFolder
+    from evobt.evo.runfolder import BEST, RunFolder
 
     log = load_run(spec.run_dir, spec.label).columns
     folder = RunFolder(spec.run_dir)
-    tree = parse(folder.best_text())
+    tree = load(folder.require(BEST))  # errors name the file, line and column
     success: dict[str, Any] = {"simplified_size": float(size(simplify(tree)))}
     if success_episodes:
         rate = heldout_success(build_env(folder.read_config()), tree, success_episodes)

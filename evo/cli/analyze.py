@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from evobt.evo.cli.common import add_env_args, env_from_args, positive
+from evobt.evo.cli.common import add_env_args, env_from_args, int_between
 from evobt.evo.inputs import UserError, load_tree
 
 
@@ -41,7 +41,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     a.add_argument("tree", help="a tree file or tree text")
     add_env_args(a)
     a.add_argument("-o", "--output", help="PNG to write (default region.png)")
-    a.add_argument("--grid", type=positive, default=12, help="grid points per axis (default 12)")
+    a.add_argument(
+        "--grid", type=int_between(2, 200), default=12, help="grid points per axis (2..200; 12)"
+    )
     a.add_argument(
         "--axes",
         help="two initial-state axes, e.g. x,y (default: the env's first two; fetch: "

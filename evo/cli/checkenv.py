@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from evobt.evo.cli.common import EXIT_FAILED, add_env_options, env_options
+from evobt.evo.cli.common import EXIT_FAILED, add_env_options, env_options, int_between
 from evobt.evo.inputs import UserError
 
 
@@ -37,6 +37,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "determinism of an episode, action models and goals, render.",
     )
     c.add_argument("env_name", metavar="ENV", help="fetch, platformer or package.module:Class")
-    c.add_argument("--episodes", type=int, default=2, help="episodes run by the checks")
+    c.add_argument(
+        "--episodes", type=int_between(1, 100), default=2, help="episodes per check (1..100)"
+    )
     add_env_options(c)
     c.set_defaults(func=cmd_check_env)

@@ -61,9 +61,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as e:
         print(f"evobt: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except (OSError, ImportError) as e:  # unreadable files, dask unreachable or not installed
-        print(f"evobt: error: {e}", file=sys.stderr)
+    except (PermissionError, IsADirectoryError, NotADirectoryError) as e:  # a path given
+        print(f"evobt: error: {_os_error(e)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except (OSError, ImportError) as e:  # disk full, dask unreachable or not installed, ...
+        print(f"evobt: error: {_os_error(e)}", file=sys.stderr)
         return EXIT_FAILED
+
+
+def _os_error(e: BaseException) -> str:
+    """'<file>: <what>' of an OSError that names its file, else the error's own text."""
+    if isinstance(e, OSError) and e.filename is not None and e.strerror:
+        return f"{e.filename}: {e.strerror.lower()}"
+    return str(e)
 
 
 if __name__ == "__main__":

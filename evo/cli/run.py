@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from evobt.evo.cli.common import EXIT_FAILED, echo, interrupted, positive
+from evobt.evo.cli.common import EXIT_FAILED, echo, int_between, interrupted
 from evobt.evo.inputs import UserError
 
 
@@ -138,8 +138,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     rs = sub.add_parser("resume", help="continue a run from its last checkpoint")
     rs.add_argument("run_dir")
-    rs.add_argument("--generations", type=positive, help="total generations to reach (at least 1)")
-    rs.add_argument("--workers", type=int)
+    rs.add_argument(
+        "--generations", type=int_between(1, 100_000), help="total generations to reach (1..100000)"
+    )
+    rs.add_argument("--workers", type=int_between(0, 1024), help="0..1024 (0: all cores)")
     rs.add_argument("--backend", choices=list(BACKENDS))
     rs.add_argument("--dask-address")
     rs.add_argument("-q", "--quiet", action="store_true")

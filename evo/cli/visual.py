@@ -216,11 +216,15 @@ def _add_study(sub: argparse._SubParsersAction) -> None:
         "summary.md into the study folder.",
     )
     s.add_argument("configs", nargs="+", metavar="CONFIG")
-    s.add_argument("--seeds", type=positive, required=True, help="runs per config")
+    s.add_argument(
+        "--seeds", type=int_between(1, 1000), required=True, help="runs per config (1..1000)"
+    )
     s.add_argument("--out", help="study folder; default results/study-<configs>")
     s.add_argument("--results", default="results", help="parent of the default study folder")
     s.add_argument("--threshold", type=float, help="training fitness for 'evaluations to reach'")
-    s.add_argument("--workers", type=int, default=0, help="parallel runs (0: all cores)")
+    s.add_argument(
+        "--workers", type=int_between(0, 1024), default=0, help="parallel runs (0: all cores)"
+    )
     s.add_argument("--generations", type=int, help="generations per run (overrides configs)")
     s.add_argument(
         "--success-episodes",

@@ -558,7 +558,7 @@ def test_resume_refuses_zero_generations(tmp_path, capsys):
     d = run_toy(tmp_path, generations=1)
     with pytest.raises(SystemExit):
         main(["resume", str(d), "--generations", "0"])
-    assert "must be >= 1" in capsys.readouterr().err
+    assert "must be in 1..100000, got 0" in capsys.readouterr().err
 
 
 def test_tree_files_accept_a_bom_and_refuse_duplicate_json_keys(tmp_path):
@@ -706,3 +706,55 @@ def test_a_resume_removes_the_temp_files_a_killed_write_left_and_nothing_else(tm
     Evolution.resume(d, progress=False).run(2)
     assert not [p for p in stale if p.exists()]
     assert all(p.read_text() == "the user's" for p in kept)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["study", "x.toml", "--seeds", "100000000"], "--seeds: must be in 1..1000"),
+        (["study", "x.toml", "--seeds", "2", "--workers", "99999"], "--workers: must be in 0"),
+        (["resume", "x", "--workers", "5000"], "--workers: must be in 0..1024"),
+        (["resume", "x", "--generations", "100000000"], "--generations: must be in 1..100000"),
+        (["check-env", "fetch", "--episodes", "0"], "--episodes: must be in 1..100"),
+        (["analyze", "x", "--env", "fetch", "--grid", "100000"], "--grid: must be in 2..200"),
+    ],
+)
+def test_counts_given_on_the_command_line_have_bounds(args, message, capsys):
+    from evobt.evo.cli.main import main
+
+    with pytest.raises(SystemExit) as e:
+        main(args)
+    assert e.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_paths_that_cannot_be_read_or_written_name_the_file_and_exit_2(
+    tmp_path, capsys, monkeypatch
+):
+    from pathlib import Path
+
+    from evobt.evo.cli.main import main
+
+    assert main(["show", "(-> a b)", "-o", str(tmp_path)]) == 2
+    assert f"{tmp_path}: is a directory" in capsys.readouterr().err
+    cfg = tmp_path / "locked.toml"
+    cfg.write_text('name = "x"\n')
+    real = Path.read_text
+
+    def locked(self, *a, **k):
+        if self.name == "locked.toml":
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(Path, "read_text", locked)
+    assert main(["run", str(cfg), "-q"]) == 2
+    assert f"{cfg}: cannot read the config file: Permission denied" in capsys.readouterr().err
+
+
+def test_a_run_folders_config_that_is_not_utf8_is_named(tmp_path, capsys):
+    from evobt.evo.cli.main import main
+
+    d = run_toy(tmp_path, generations=0)
+    with open(d / "config.toml", "ab") as f:
+        f.write(b"\xff")
+    assert main(["eval", str(d)]) == 2
+    assert f"{d / 'config.toml'}: not UTF-8 text" in capsys.readouterr().err

@@ -173,3 +173,13 @@ def test_a_study_run_again_with_other_settings_is_refused_naming_the_folder(tmp_
     assert f"{out / 'toy' / 'seed-5'} holds a run of other settings" in err
     assert "--set population.size=12" in err and "study.json" in err
     assert main(_study_args(cfg, out, "--generations", "2")) == 0  # more generations: continued
+
+
+def test_a_damaged_best_tree_in_a_study_names_its_file(tmp_path, capsys):
+    cfg = write_config(tmp_path, "toy", size=8)
+    out = tmp_path / "study"
+    assert main(_study_args(cfg, out)) == 0
+    (out / "toy" / "seed-5" / "best.bt").write_text("(-> a\n")
+    capsys.readouterr()
+    assert main(_study_args(cfg, out)) == 2
+    assert f"{out / 'toy' / 'seed-5' / 'best.bt'}:2:1" in capsys.readouterr().err
