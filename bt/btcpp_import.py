@@ -383,7 +383,13 @@ class _Builder:
             )
         self.check_scope(el, written)
         if el.children:
-            raise el.error("a leaf cannot have child elements")
+            if el.tag in ("Action", "Condition"):
+                raise el.error("a leaf cannot have child elements")
+            parents = sorted({*_TAG_KIND, *_COUNTED} - {"AlwaysSuccess", "AlwaysFailure"})
+            raise el.error(
+                f"unknown node type <{el.tag}> with child elements: the nodes with children "
+                f"evobt reads are {', '.join(parents)} (any other tag is a leaf, which has none)"
+            )
         if written in self.docs.trees:
             raise el.error(
                 f"names a <BehaviorTree>: write <SubTree ID={written!r}/> to use it (BT.CPP "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 from typing import Any
@@ -24,9 +25,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.workers is not None:
         overrides.append(f"evaluation.workers={args.workers}")
     if args.backend:
-        overrides.append(f'evaluation.backend="{args.backend}"')
-    if args.dask_address:
-        overrides.append(f'evaluation.dask_address="{args.dask_address}"')
+        overrides.append(f"evaluation.backend={json.dumps(args.backend)}")
+    if args.dask_address:  # a JSON string is a TOML string: quotes and backslashes escaped
+        overrides.append(f"evaluation.dask_address={json.dumps(args.dask_address)}")
     if args.generations is not None:
         overrides.append(f"generations={args.generations}")
     cfg = load_config(args.config, overrides)

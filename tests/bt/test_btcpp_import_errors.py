@@ -82,7 +82,14 @@ def leaf_error(body: str, **kw) -> TreeError:
             "leaves): read it with evobt.bt.btcpp_xml.read_xml (or `evobt show FILE --format "
             "xml`), which keeps them for export, or remove the ports",
         ),
-        ("<MoveTo><b/></MoveTo>", "<MoveTo>: a leaf cannot have child elements"),
+        (
+            "<MoveTo><b/></MoveTo>",
+            "<MoveTo>: unknown node type <MoveTo> with child elements: the nodes with children "
+            "evobt reads are Fallback, ForceFailure, ForceSuccess, Inverter, Parallel, "
+            "ReactiveFallback, ReactiveSequence, Repeat, RetryUntilSuccessful, Sequence (any "
+            "other tag is a leaf, which has none)",
+        ),
+        ('<Action ID="a"><b/></Action>', "<Action>: a leaf cannot have child elements"),
         (
             '<Action ID="a b"/>',
             "<Action>: invalid leaf name 'a b': expected letters, digits and _ - . : / < > = + "
@@ -94,7 +101,7 @@ def leaf_error(body: str, **kw) -> TreeError:
             "would not load it as a leaf)",
         ),
     ],
-    ids=["ports", "children", "bad_name", "a_tree_by_its_id"],
+    ids=["ports", "unknown_parent", "children", "bad_name", "a_tree_by_its_id"],
 )
 def test_a_leaf_that_cannot_be_one_is_refused_with_the_reason_at_its_element(body, message):
     assert leaf_error(body).message == message

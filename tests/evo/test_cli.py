@@ -193,3 +193,25 @@ def test_user_errors_of_the_application_layer_are_one_line_under_python_m(tmp_pa
     assert proc.returncode == 2
     assert proc.stderr.startswith("evobt: error: ") and "Traceback" not in proc.stderr
     assert "is a run folder: its config.toml sets the environment" in proc.stderr
+
+
+def test_run_takes_a_dask_address_verbatim_quotes_and_backslashes_included(tmp_path, monkeypatch):
+    from evobt.evo.cli import main
+    from evobt.evo.engine import Evolution
+
+    seen = {}
+
+    class Stop(Exception):
+        pass
+
+    def built(self, cfg, *args, **kw):
+        seen["address"] = cfg["evaluation"]["dask_address"]
+        raise Stop
+
+    monkeypatch.setattr(Evolution, "__init__", built)
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[env]\nname = "toy_env:ToyEnv"\n')
+    address = 'tcp://h"o\\st:8786'
+    with pytest.raises(Stop):
+        main(["run", str(cfg), "--backend", "dask", "--dask-address", address, "-q"])
+    assert seen["address"] == address
