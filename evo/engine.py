@@ -974,7 +974,16 @@ class Evolution:
                 out.append(ind)
             return out
 
-        self.generation = state["generation"]
+        generation = state["generation"]
+        if isinstance(generation, bool) or not isinstance(generation, int) or generation < 0:
+            raise ValueError(f"generation {generation!r}: expected an integer >= 0")
+        if not state["population"]:
+            raise ValueError("the population is empty")
+        for key in ("total_evaluations", "wall_seconds"):
+            v = state[key]
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ValueError(f"{key} {v!r}: expected a number")
+        self.generation = generation
         self.population = unpack(state["population"])
         self.hof.items = unpack(state["hall_of_fame"])
         self.hof.keys = [i.fitness for i in reversed(self.hof.items)]

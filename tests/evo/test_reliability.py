@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import os
 import random
+import re
 import signal
 import subprocess
 import sys
@@ -758,3 +759,25 @@ def test_a_run_folders_config_that_is_not_utf8_is_named(tmp_path, capsys):
         f.write(b"\xff")
     assert main(["eval", str(d)]) == 2
     assert f"{d / 'config.toml'}: not UTF-8 text" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "message"),
+    [
+        ("generation", "two", "generation 'two': expected an integer >= 0"),
+        ("generation", -5, "generation -5: expected an integer >= 0"),
+        ("population", [], "the population is empty"),
+        ("total_evaluations", "x", "total_evaluations 'x': expected a number"),
+    ],
+)
+def test_a_re_signed_checkpoint_with_impossible_values_is_refused_naming_the_file(
+    tmp_path, key, value, message
+):
+    from evobt.evo.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+
+    d = run_toy(tmp_path, generations=1)
+    state = load_checkpoint(d)
+    state[key] = value
+    save_checkpoint(d, state)  # a valid checksum over the edited state
+    with pytest.raises(CheckpointError, match=rf"checkpoint\.json: .*{re.escape(message)}"):
+        Evolution.resume(d, progress=False)
