@@ -16,6 +16,7 @@ from evobt.evo.cli.common import (
     add_env_options,
     env_from_args,
     env_options,
+    int_between,
     parse_kv,
 )
 from evobt.evo.inputs import UserError, load_tree
@@ -79,8 +80,6 @@ def cmd_eval(args: argparse.Namespace) -> int:
     """Run a tree for some episodes and print its metrics (a table, or JSON)."""
     from evobt.envs.episode import EpisodeResult, run_episode
 
-    if args.episodes < 1:
-        raise UserError(f"--episodes {args.episodes}: expected at least 1")
     if (args.tree is None) == (args.agent is None):
         raise UserError(
             "eval: give either a TREE or --agent NAME (not both); a TREE may be a run folder"
@@ -255,7 +254,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         default="test",
         help="training or held-out episodes (default: test)",
     )
-    e.add_argument("--episodes", type=int, default=10)
+    e.add_argument("--episodes", type=int_between(1, 100_000), default=10, help="1..100000")
     e.add_argument("--seed", type=int, help="one episode with this seed")
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_eval)

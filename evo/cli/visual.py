@@ -228,7 +228,7 @@ def _add_study(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--generations", type=int, help="generations per run (overrides configs)")
     s.add_argument(
         "--success-episodes",
-        type=int,
+        type=int_between(0, 100_000),
         default=100,
         help="held-out episodes each run's best tree plays for its success rate (0: none; "
         "default 100)",

@@ -20,7 +20,6 @@ def run_cli(*args: str) -> subprocess.CompletedProcess:
         (["run", "no_such.toml"], "no such config file"),
         (["vocab", "fetchh"], "did you mean 'fetch'"),
         (["resume", "no_such_dir"], "no such run folder"),
-        (["eval", "move", "--env", "toy_env:ToyEnv", "--episodes", "0"], "expected at least 1"),
     ],
 )
 def test_bad_input_gives_one_clear_line_and_no_traceback(args, message, capsys):

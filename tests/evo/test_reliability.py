@@ -717,6 +717,8 @@ def test_a_resume_removes_the_temp_files_a_killed_write_left_and_nothing_else(tm
         (["resume", "x", "--workers", "5000"], "--workers: must be in 0..1024"),
         (["resume", "x", "--generations", "100000000"], "--generations: must be in 1..100000"),
         (["check-env", "fetch", "--episodes", "0"], "--episodes: must be in 1..100"),
+        (["eval", "move", "--env", "fetch", "--episodes", "0"], "--episodes: must be in 1..100000"),
+        (["study", "x.toml", "--seeds", "1", "--success-episodes", "-1"], "must be in 0..100000"),
         (["analyze", "x", "--env", "fetch", "--grid", "100000"], "--grid: must be in 2..200"),
     ],
 )
