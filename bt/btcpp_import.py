@@ -336,16 +336,16 @@ class _Builder:
     def build(self, el: _Element, level: int) -> _Built:
         if level > MAX_NESTING:
             raise el.error(f"trees nested deeper than {MAX_NESTING} levels are not supported")
-        self.nodes += 1
+        tag = el.tag
+        self.check_scripts(el)
+        if tag == "SubTree":
+            return self.subtree(el, level)
+        self.nodes += 1  # the nodes of the tree once inlined (a <SubTree> element is not one)
         if self.nodes > MAX_TREE_NODES:
             raise el.error(
                 f"the tree has more than {MAX_TREE_NODES:,} nodes with its <SubTree>s inlined: "
                 "not supported"
             )
-        tag = el.tag
-        self.check_scripts(el)
-        if tag == "SubTree":
-            return self.subtree(el, level)
         if tag in _TAG_KIND:
             return self.control(el, level)
         if tag in _COUNTED:
@@ -383,7 +383,11 @@ class _Builder:
             )
         self.check_scope(el, written)
         if el.children:
-            if el.tag in ("Action", "Condition"):
+            known = self.vocabulary is not None and decode_name(written) in (
+                *self.vocabulary.conditions,
+                *self.vocabulary.actions,
+            )
+            if el.tag in ("Action", "Condition") or known:
                 raise el.error("a leaf cannot have child elements")
             parents = sorted({*_TAG_KIND, *_COUNTED} - {"AlwaysSuccess", "AlwaysFailure"})
             raise el.error(

@@ -122,9 +122,11 @@ def _read_file(path: Path) -> str:
     except OSError as e:
         raise TreeError(f"cannot read file: {e.strerror or e}", source=source) from None
     try:
-        if stat.S_ISDIR(os.fstat(fd).st_mode):
+        mode = os.fstat(fd).st_mode
+        if stat.S_ISDIR(mode):
             raise TreeError("a folder, not a tree file", source=source)
-        os.set_blocking(fd, True)  # opened without waiting for a writer; now read it all
+        if not stat.S_ISREG(mode) and hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)  # a pipe opened without waiting for a writer: read it
         chunks, left = [], MAX_TREE_FILE_BYTES + 1
         while left > 0:
             chunk = os.read(fd, min(left, 1 << 20))

@@ -446,7 +446,8 @@ def parse_value(text: str) -> Any:
 
 def apply_override(cfg: dict[str, Any], assignment: str) -> None:
     """Apply one ``dotted.key=value`` override (value in TOML syntax; bare words are strings;
-    an inline table is merged into the table it names, as a config file's table is)."""
+    an inline table is merged into the table it names, as a config file's table is, except
+    ``env={...}``, which replaces the environment and its options)."""
     if "=" not in assignment:
         raise ConfigError(
             f"--set {assignment!r}: expected key=value, e.g. --set population.size=60"
@@ -462,9 +463,9 @@ def apply_override(cfg: dict[str, Any], assignment: str) -> None:
         node = node[p]
     value = parse_value(raw.strip())
     old = node.get(parts[-1])
-    if isinstance(value, dict) and isinstance(old, dict):
+    if isinstance(value, dict) and isinstance(old, dict) and key != "env":
         _merge(old, value)  # as a table of a config file: the keys it leaves out keep theirs
-    else:
+    else:  # env={...} names the environment and its options: another env's options go
         node[parts[-1]] = value
 
 

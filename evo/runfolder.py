@@ -153,8 +153,11 @@ class RunFolder:
 
     def _remove_stale_temp_files(self) -> None:
         """Delete what a writer killed in the middle of :func:`write_atomic` left: its temp
-        files (``.<name>.<8 characters>``) of this folder's own files. Only the process holding
-        the lock writes here, so none of them is in use."""
+        files (``.<name>.<8 characters>``) of this folder's own files, in a run folder (one
+        with a ``config.toml``: a folder ``run --out`` is given is refused, not cleaned). Only
+        the process holding the lock writes here, so none of them is in use."""
+        if not (self.path / CONFIG).is_file():
+            return
         for p in self.path.iterdir():
             m = _TEMP_FILE.match(p.name)
             if m and m.group(1) in _WRITTEN and p.is_file():
@@ -223,7 +226,8 @@ class RunFolder:
         path = self.path / LOG
         if not path.is_file():
             return 0
-        return max(0, len(path.read_text(encoding="utf-8").splitlines()) - 1)
+        rows = [r for r in path.read_bytes().splitlines() if r.strip()]
+        return max(0, len(rows) - 1)
 
     def in_first_generation(self) -> bool:
         """Whether the run was stopped before its first checkpoint: no checkpoint, and a log of

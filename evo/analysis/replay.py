@@ -306,16 +306,20 @@ def replay(
     path = _check_replay_args(out_path, every, fps, tree_scale)
     composer = FrameComposer(tree, env, world_size, tree_scale=tree_scale)
     frames: list[Image.Image] = []
-    state: dict[str, Any] = {"tick": 0, "last": [], "framed": 0}
+    state: dict[str, Any] = {"tick": 0, "last": [], "framed": 0, "made": 0}
     where = f"{title}  seed {seed}" if title else f"seed {seed}"
 
     def header(tick: int, trace: list[tuple[int, Status]], end: str = "") -> str:
         return f"tick {tick:4d}   root {_root_status(trace):8s}  {where}{end}"
 
     def keep(frame: Image.Image) -> None:
-        frames.append(frame)
+        state["made"] += 1
+        if path is None:  # no GIF (a live view only): only the last frame is kept
+            frames[:] = [frame]
+        else:
+            frames.append(frame)
         kept = len(frames) * frame.size[0] * frame.size[1]
-        if out_path is not None and kept > MAX_REPLAY_PIXELS:
+        if kept > MAX_REPLAY_PIXELS:
             raise ValueError(
                 f"the replay's frames would take more than {MAX_REPLAY_PIXELS // 10**6:,} Mpx "
                 f"of memory ({len(frames)} frames of {frame.size[0]} x {frame.size[1]} px so "
@@ -349,7 +353,7 @@ def replay(
         write_gif(frames, path, real_time_fps(env, every) if fps is None else fps)
     return ReplayResult(
         path=path if frames else None,
-        frames=len(frames),
+        frames=state["made"],
         ticks=ticks,
         seed=seed,
         metrics=dict(result.metrics),

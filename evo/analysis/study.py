@@ -108,36 +108,53 @@ def plan_study(
     return specs
 
 
+def check_run_folder(spec: RunSpec) -> bool:
+    """Whether ``spec``'s run folder holds a run already (to continue); raises
+    FileExistsError naming the folder when that run is not one of this very config
+    (``generations`` aside, which says where to stop) or cannot be continued. A study run
+    again into its folder with other settings is refused so, instead of reporting the old
+    runs under the new settings."""
+    from evobt.evo.checkpoint import config_digest
+    from evobt.evo.config import load_config
+    from evobt.evo.runfolder import CONFIG, RunFolder
+
+    d = Path(spec.run_dir)
+    if not (d / CONFIG).is_file():
+        return False
+    folder = RunFolder(d)
+    if config_digest(folder.read_config()) != config_digest(
+        load_config(spec.config, list(spec.overrides))
+    ):
+        given = "".join(
+            f" --set {o}" for o in spec.overrides[:-2] if not o.startswith("generations=")
+        )
+        raise FileExistsError(
+            f"{d} holds a run of other settings than {spec.config}{given}: run the study as "
+            "it was started (its study.json lists the configs and overrides), or into a new "
+            "--out"
+        )
+    if not (folder.has_checkpoint() or folder.in_first_generation()):
+        raise FileExistsError(
+            f"{d}: no checkpoint, but a log of {folder.logged_generations()} generation(s): "
+            f"the run cannot be continued; continue the study into a new --out, or start that "
+            f"run again with 'evobt resume --restart {d}'"
+        )
+    return True
+
+
 def run_one(spec: RunSpec) -> str:
     """Run (or continue) one run of a study in this process; returns its run folder.
 
-    A folder that holds a run already is continued: from its checkpoint, or from generation 0
-    when the run was stopped before its first checkpoint (a kill in generation 0 loses only
-    that generation). It must be a run of this very config (``generations`` aside, which says
-    where to stop): a study run again into its folder with other settings is refused, naming
-    the folder, instead of reporting the old runs under the new settings."""
-    from evobt.evo.checkpoint import config_digest
+    A folder that holds a run of this config already (:func:`check_run_folder`) is
+    continued: from its checkpoint, or from generation 0 when the run was stopped before its
+    first checkpoint (a kill in generation 0 loses only that generation)."""
     from evobt.evo.config import load_config
     from evobt.evo.engine import Evolution
-    from evobt.evo.runfolder import CONFIG, RunFolder
+    from evobt.evo.runfolder import RunFolder
 
     cfg = load_config(spec.config, list(spec.overrides))
     d = Path(spec.run_dir)
-    folder = RunFolder(d)
-    if (d / CONFIG).is_file():
-        if config_digest(folder.read_config()) != config_digest(cfg):
-            given = "".join(f" --set {o}" for o in spec.overrides[:-2])
-            raise FileExistsError(
-                f"{d} holds a run of other settings than {spec.config}{given}: "
-                "run the study as it was started (its study.json lists the configs and "
-                "overrides), or into a new --out"
-            )
-        if not (folder.has_checkpoint() or folder.in_first_generation()):
-            raise FileExistsError(
-                f"{d}: no checkpoint, but a log of {folder.logged_generations()} "
-                f"generation(s): the run cannot be continued; continue the study into a new "
-                f"--out, or start that run again with 'evobt resume --restart {d}'"
-            )
+    if check_run_folder(spec):
         evo = Evolution.resume(d, progress=False)
         evo.set_evaluation(backend="serial")
         evo.run(cfg["generations"])
@@ -434,6 +451,8 @@ def run_study(
     specs = plan_study(configs, seeds, out_dir, overrides)
     if reference is not None and success_episodes and specs:
         check_reference(reference, specs[0], overrides)
+    for spec in specs:  # a folder of other settings is refused before study.json is written
+        check_run_folder(spec)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     (out / "study.json").write_text(

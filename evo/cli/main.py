@@ -56,7 +56,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt as e:  # commands that can be continued say how themselves
         return interrupted(e, "nothing was left half-written")
     except (UserError, TreeError, ConfigError, FileNotFoundError, FileExistsError) as e:
-        print(f"evobt: error: {e}", file=sys.stderr)
+        print(f"evobt: error: {_os_error(e)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except ValueError as e:
         print(f"evobt: error: {e}", file=sys.stderr)

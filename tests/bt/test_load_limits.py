@@ -64,3 +64,32 @@ def test_show_reads_a_tree_from_a_pipe_once():
     )
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["→", "├──", "a", "└──", "?", "├──", "b", "└──", "c"]
+
+
+def test_a_regular_file_is_read_without_touching_its_blocking_mode(tmp_path, monkeypatch):
+    def refuse(fd, blocking):  # Windows: set_blocking works on pipes only (or not at all)
+        raise OSError(1, "Incorrect function")
+
+    monkeypatch.setattr(os, "set_blocking", refuse)
+    (tmp_path / "t.bt").write_text("(-> a b)")
+    assert len(load(tmp_path / "t.bt").children) == 2
+
+
+def test_subtree_elements_are_not_counted_as_nodes(tmp_path):
+    leaves = "".join("<a/>" for _ in range(MAX_TREE_NODES - 2))
+    xml = (
+        '<root BTCPP_format="4" main_tree_to_execute="M">'
+        '<BehaviorTree ID="M"><Sequence><SubTree ID="S"/></Sequence></BehaviorTree>'
+        f'<BehaviorTree ID="S"><Sequence>{leaves}</Sequence></BehaviorTree></root>'
+    )
+    (tmp_path / "t.xml").write_text(xml)
+    assert len(load(tmp_path / "t.xml").children[0].children) == MAX_TREE_NODES - 2
+
+
+def test_a_known_leaf_with_children_is_called_a_leaf():
+    from evobt.bt.vocabulary import Vocabulary
+
+    voc = Vocabulary(conditions=("near",), actions=("go",))
+    xml = '<root BTCPP_format="4"><BehaviorTree ID="M"><go><near/></go></BehaviorTree></root>'
+    with pytest.raises(TreeError, match="<go>: a leaf cannot have child elements"):
+        load(xml, voc)

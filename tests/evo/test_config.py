@@ -151,3 +151,11 @@ def test_typed_config_mirrors_the_resolved_dict_and_is_read_only():
     )
     with pytest.raises(dataclasses.FrozenInstanceError):
         conf.population.size = 8
+
+
+def test_set_env_as_an_inline_table_replaces_the_environment_and_its_options(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('name = "x"\n[env]\nname = "fetch"\nscenario = "battery"\n')
+    cfg = load_config(f, ['env={name="platformer", difficulty=3}'])
+    assert cfg["env"] == {"name": "platformer", "difficulty": 3}
+    assert load_config(f, ["env.scenario=basic"])["env"] == {"name": "fetch", "scenario": "basic"}

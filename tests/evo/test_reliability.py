@@ -783,3 +783,25 @@ def test_a_re_signed_checkpoint_with_impossible_values_is_refused_naming_the_fil
     save_checkpoint(d, state)  # a valid checksum over the edited state
     with pytest.raises(CheckpointError, match=rf"checkpoint\.json: .*{re.escape(message)}"):
         Evolution.resume(d, progress=False)
+
+
+def test_run_out_into_a_folder_that_is_no_run_folder_deletes_nothing(tmp_path, capsys):
+    from evobt.evo.cli.main import main
+
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[env]\nname = "toy_env:ToyEnv"\n')
+    user = tmp_path / "mine"
+    user.mkdir()
+    (user / "notes.txt").write_text("mine")
+    (user / ".log.csv.20240105").write_text("a backup")  # looks like a temp file of ours
+    assert main(["run", str(cfg), "--out", str(user), "-q"]) == 2
+    assert "exists and is not empty" in capsys.readouterr().err
+    assert (user / ".log.csv.20240105").read_text() == "a backup"
+
+
+def test_a_missing_output_folder_is_named_with_the_file(tmp_path, capsys):
+    from evobt.evo.cli.main import main
+
+    out = tmp_path / "nodir" / "out.bt"
+    assert main(["show", "(-> a b)", "-o", str(out)]) == 2
+    assert f"{out}: no such file or directory" in capsys.readouterr().err

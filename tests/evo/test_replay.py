@@ -242,3 +242,25 @@ def test_replay_frame_sizes_and_the_frames_memory_are_bounded(tmp_path, capsys, 
     err = capsys.readouterr().err
     assert "Mpx of memory" in err and "--every, now 1" in err and "Traceback" not in err
     assert not (tmp_path / "r.gif").exists()
+
+
+def test_a_live_view_without_a_gif_keeps_only_the_last_frame():
+    import gc
+    import weakref
+
+    import evobt.evo.analysis.replay as replay_mod
+    from evobt.bt import parse
+    from evobt.envs.fetch.env import FetchEnv
+
+    env = FetchEnv()
+    seen, alive = [], []
+
+    def show(frame):
+        seen.append(weakref.ref(frame))
+        gc.collect()
+        alive.append(sum(r() is not None for r in seen))
+
+    tree = parse("(-> move_to_object)", env.vocabulary())
+    result = replay_mod.replay(tree, env, 0, None, on_frame=show)
+    assert result.path is None and result.frames == len(seen) > 3
+    assert max(alive) <= 2  # the frame shown and the one kept before it, not every frame

@@ -167,8 +167,10 @@ def test_a_study_run_again_with_other_settings_is_refused_naming_the_folder(tmp_
     cfg = write_config(tmp_path, "toy", size=8)
     out = tmp_path / "study"
     assert main(_study_args(cfg, out)) == 0
+    record = (out / "study.json").read_text()
     capsys.readouterr()
     assert main(_study_args(cfg, out, "--set", "population.size=12")) == 2
+    assert (out / "study.json").read_text() == record  # what the message points to, kept
     err = capsys.readouterr().err
     assert f"{out / 'toy' / 'seed-5'} holds a run of other settings" in err
     assert "--set population.size=12" in err and "study.json" in err
