@@ -220,6 +220,11 @@ class Evolution:
             )
         if self.folder is not None:
             self.folder.lock()  # one writer per run folder, for the life of the run
+        if total > self.conf.generations:  # a run continued past its config's generations:
+            self.cfg["generations"] = total  # its config says so, so that a kill before the
+            self.conf = typed(self.cfg)  # end and a plain resume still go on to ``total``
+            if self.folder is not None:
+                self.folder.set_generations(total)
         if self.backend is None:
             ev = self.conf.evaluation
             self.backend = make_backend(

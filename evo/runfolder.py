@@ -265,6 +265,13 @@ class RunFolder:
         if record.pareto is not None:
             write_atomic(d / PARETO, csv_text(record.pareto, RANK_FIELDS))
 
+    def set_generations(self, generations: int) -> None:
+        """Rewrite ``config.toml`` with ``generations`` (a run continued past its config's;
+        nothing else changes, and the checkpoint's config digest leaves it out)."""
+        cfg = self.read_config()
+        cfg["generations"] = generations
+        write_atomic(self.path / CONFIG, to_toml(cfg))
+
     def save_checkpoint(self, state: dict[str, Any]) -> None:
         checkpoint.save_checkpoint(self.path, state)
 

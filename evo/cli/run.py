@@ -43,6 +43,8 @@ def _check_shortcuts(args: argparse.Namespace) -> None:
         raise UserError(f"--workers {args.workers}: expected an integer >= 0 (0: all cores)")
     if getattr(args, "generations", None) is not None and args.generations < 1:
         raise UserError(f"--generations {args.generations}: expected an integer >= 1")
+    if getattr(args, "seed", None) is not None and args.seed < 0:
+        raise UserError(f"--seed {args.seed}: expected an integer >= 0")
 
 
 def cmd_resume(args: argparse.Namespace) -> int:
@@ -70,6 +72,11 @@ def cmd_resume(args: argparse.Namespace) -> int:
     if args.backend:
         evo.set_evaluation(backend=args.backend)
     if args.dask_address:
+        if evo.cfg["evaluation"]["backend"] != "dask":
+            raise UserError(
+                f"--dask-address is for the dask backend; this run evaluates with "
+                f"{evo.cfg['evaluation']['backend']!r}: add --backend dask"
+            )
         evo.set_evaluation(dask_address=args.dask_address)
     if evo.generation < 0:
         print(

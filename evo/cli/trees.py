@@ -262,7 +262,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     pl = sub.add_parser("plan", help="backward-chain a tree from an environment's goals")
     pl.add_argument("env_name", metavar="ENV")
     pl.add_argument("--goal", action="append", help="goal condition (repeatable)")
-    pl.add_argument("--max-depth", type=int, default=6)
+    pl.add_argument("--max-depth", type=int_between(1, 50), default=6, help="1..50 (6)")
     pl.add_argument(
         "--form",
         default="explicit",

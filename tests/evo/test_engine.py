@@ -305,3 +305,26 @@ def test_an_evolution_without_a_folder_runs_and_writes_nothing(tmp_path, monkeyp
     evo = Evolution(cfg, progress=False)
     assert evo.run() is None
     assert evo.generation == 1 and list(tmp_path.iterdir()) == []
+
+
+def test_a_run_continued_past_its_generations_says_so_in_its_config_and_a_kill_keeps_it(
+    tmp_path, monkeypatch
+):
+    import tomllib
+
+    whole = run_toy(tmp_path, "whole", generations=6)
+    d = run_toy(tmp_path, "part", generations=4)  # the config's 4
+    real = Evolution._next_generation
+
+    def killed_at_5(self):
+        if self.generation == 5:
+            raise KeyboardInterrupt
+        real(self)
+
+    monkeypatch.setattr(Evolution, "_next_generation", killed_at_5)
+    with pytest.raises(KeyboardInterrupt):
+        Evolution.resume(d, progress=False).run(6)  # resume --generations 6, then a kill
+    monkeypatch.setattr(Evolution, "_next_generation", real)
+    assert tomllib.loads((d / "config.toml").read_text())["generations"] == 6
+    Evolution.resume(d, progress=False).run()  # a plain resume goes on to 6
+    assert log_without_time(d) == log_without_time(whole)

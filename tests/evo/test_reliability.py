@@ -720,6 +720,7 @@ def test_a_resume_removes_the_temp_files_a_killed_write_left_and_nothing_else(tm
         (["eval", "move", "--env", "fetch", "--episodes", "0"], "--episodes: must be in 1..100000"),
         (["study", "x.toml", "--seeds", "1", "--success-episodes", "-1"], "must be in 0..100000"),
         (["analyze", "x", "--env", "fetch", "--grid", "100000"], "--grid: must be in 2..200"),
+        (["plan", "fetch", "--max-depth", "-1"], "--max-depth: must be in 1..50"),
     ],
 )
 def test_counts_given_on_the_command_line_have_bounds(args, message, capsys):
@@ -805,3 +806,16 @@ def test_a_missing_output_folder_is_named_with_the_file(tmp_path, capsys):
     out = tmp_path / "nodir" / "out.bt"
     assert main(["show", "(-> a b)", "-o", str(out)]) == 2
     assert f"{out}: no such file or directory" in capsys.readouterr().err
+
+
+def test_options_that_do_not_fit_the_run_name_the_option(tmp_path, capsys):
+    from evobt.evo.cli.main import main
+
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[env]\nname = "toy_env:ToyEnv"\n')
+    assert main(["run", str(cfg), "--seed", "-5", "-q"]) == 2
+    assert "--seed -5: expected an integer >= 0" in capsys.readouterr().err
+    d = run_toy(tmp_path, generations=1)  # a serial run
+    assert main(["resume", str(d), "--dask-address", "tcp://127.0.0.1:1", "-q"]) == 2
+    err = capsys.readouterr().err
+    assert "--dask-address is for the dask backend" in err and "'serial'" in err
