@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -102,6 +103,14 @@ def positive(text: str) -> int:
     v = int(text)
     if v < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {v}")
+    return v
+
+
+def finite(text: str) -> float:
+    """argparse type: a finite number (no nan, no inf), at most 1e12 in size (a fitness)."""
+    v = float(text)
+    if not math.isfinite(v) or abs(v) > 1e12:
+        raise argparse.ArgumentTypeError(f"must be a finite number of at most 1e12, got {text}")
     return v
 
 

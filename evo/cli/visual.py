@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -11,6 +12,7 @@ from evobt.evo.cli.common import (
     EXIT_FAILED,
     add_env_args,
     env_options,
+    finite,
     int_between,
     interrupted,
     positive,
@@ -46,10 +48,14 @@ def _reference(text: str) -> tuple[str, float]:
     try:
         if not sep or not label.strip():
             raise ValueError
-        return label.strip(), float(value)
+        v = float(value)
+        if not math.isfinite(v) or abs(v) > 1e12:
+            raise ValueError
+        return label.strip(), v
     except ValueError:
         raise UserError(
-            f"--reference {text!r}: expected LABEL=FITNESS, e.g. 'example tree=2710.3'"
+            f"--reference {text!r}: expected LABEL=FITNESS with a finite FITNESS, e.g. "
+            "'example tree=2710.3'"
         ) from None
 
 
@@ -165,7 +171,7 @@ def _add_plot(sub: argparse._SubParsersAction) -> None:
         help="runs of different lengths: draw the x range all runs of a group reached "
         "(common) or every x some run reached (all)",
     )
-    p.add_argument("--threshold", type=float, help="draw a reference fitness line")
+    p.add_argument("--threshold", type=finite, help="draw a reference fitness line")
     p.add_argument(
         "--reference",
         action="append",
@@ -221,7 +227,7 @@ def _add_study(sub: argparse._SubParsersAction) -> None:
     )
     s.add_argument("--out", help="study folder; default results/study-<configs>")
     s.add_argument("--results", default="results", help="parent of the default study folder")
-    s.add_argument("--threshold", type=float, help="training fitness for 'evaluations to reach'")
+    s.add_argument("--threshold", type=finite, help="training fitness for 'evaluations to reach'")
     s.add_argument(
         "--workers", type=int_between(0, 1024), default=0, help="parallel runs (0: all cores)"
     )

@@ -151,3 +151,17 @@ def test_a_log_edited_by_hand_is_refused_naming_its_line(tmp_path, capsys, edit,
     (d / "log.csv").write_text("\n".join(edit(rows)) + "\n")
     assert main(["plot", str(d), "-o", str(tmp_path / "f.png")]) == 2
     assert re.search(message, capsys.readouterr().err)
+
+
+def test_plot_and_study_refuse_thresholds_and_references_that_are_not_finite(tmp_path, capsys):
+    d = run_toy(tmp_path, generations=1)
+    out = str(tmp_path / "f.png")
+    for flag in ("nan", "inf", "1e308"):
+        with pytest.raises(SystemExit):
+            main(["plot", str(d), "-o", out, "--threshold", flag])
+        assert "--threshold: must be a finite number of at most 1e12" in capsys.readouterr().err
+    assert main(["plot", str(d), "-o", out, "--reference", "tree=nan"]) == 2
+    assert "expected LABEL=FITNESS with a finite FITNESS" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["study", "x.toml", "--seeds", "1", "--threshold", "nan"])
+    assert "--threshold: must be a finite number" in capsys.readouterr().err
