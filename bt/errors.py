@@ -38,8 +38,10 @@ def closest_names(name: str, valid: Iterable[str], n: int = 3) -> list[str]:
     return difflib.get_close_matches(name, list(valid), n=n, cutoff=0.5)
 
 
-def did_you_mean(name: str, valid: Iterable[str]) -> str:
+def did_you_mean(name: str, valid: Iterable[str], among: str = "the vocabulary") -> str:
+    """'did you mean 'x'?' naming the closest of ``valid``, else 'no close match in
+    <among>'."""
     close = closest_names(name, valid)
     if close:
         return "did you mean " + ", ".join(repr(c) for c in close) + "?"
-    return "no close match in the vocabulary"
+    return f"no close match in {among}"

@@ -232,10 +232,8 @@ class Runner:
         try:
             fn = leaves[name]
         except KeyError:
-            raise TreeError(
-                f"no callable for leaf {name!r}: {did_you_mean(name, leaves.keys())}",
-                source="runner",
-            ) from None
+            hint = did_you_mean(name, leaves.keys(), "the leaves given")
+            raise TreeError(f"no callable for leaf {name!r}: {hint}", source="runner") from None
         if not callable(fn):
             raise TypeError(f"leaf {name!r} maps to {fn!r}, which is not callable")
         if name in self._conditions:

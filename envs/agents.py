@@ -30,8 +30,9 @@ def make_agent(name: str, env: BTEnv, **options: Any) -> Agent:
     try:
         target, env_name = AGENTS[name]
     except KeyError:
+        hint = did_you_mean(name, AGENTS, "the agents")
         raise ValueError(
-            f"unknown agent {name!r}: {did_you_mean(name, AGENTS)} (available: {', '.join(AGENTS)})"
+            f"unknown agent {name!r}: {hint} (available: {', '.join(AGENTS)})"
         ) from None
     if env.name != env_name:
         raise ValueError(f"agent {name!r} plays the {env_name} environment, not {env.name!r}")

@@ -46,7 +46,7 @@ def env_class(name: str) -> type[BTEnv]:
         target = _ENVS[name]
     except KeyError:
         raise ValueError(
-            f"unknown environment {name!r}: {did_you_mean(name, _ENVS)} "
+            f"unknown environment {name!r}: {did_you_mean(name, _ENVS, 'the environments')} "
             f"(available: {', '.join(_ENVS)})"
         ) from None
     module, cls = target.split(":")

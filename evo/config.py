@@ -423,9 +423,9 @@ def _validate(cfg: Mapping[str, Any], schema: Mapping[str, Any], prefix: str, so
                 raise ConfigError(f"{source}: key 'env.name' = {name!r}: expected {spec.expected}")
             continue
         if k not in schema:
+            hint = did_you_mean(k, schema, "the keys of the table")
             raise ConfigError(
-                f"{source}: unknown key '{dotted}': {did_you_mean(k, schema)} "
-                f"(valid keys here: {', '.join(schema)})"
+                f"{source}: unknown key '{dotted}': {hint} (valid keys here: {', '.join(schema)})"
             )
         spec = schema[k]
         if isinstance(spec, Mapping):

@@ -35,8 +35,8 @@ def make_env(
     where = label or f"environment {name!r}"
     try:
         return make(name, **options)
-    except (TypeError, ValueError) as e:
-        raise error(f"{where}: {e}") from None
+    except (TypeError, ValueError) as e:  # said once: the registry's errors name the env
+        raise error(str(e) if repr(name) in str(e) else f"{where}: {e}") from None
     except Exception as e:
         raise error(f"{where}: its constructor raised {type(e).__name__}: {e}") from None
 

@@ -214,3 +214,19 @@ def test_run_takes_a_dask_address_verbatim_quotes_and_backslashes_included(tmp_p
     with pytest.raises(Stop):
         main(["run", str(cfg), "--backend", "dask", "--dask-address", address, "-q"])
     assert seen["address"] == address
+
+
+def test_an_unknown_environment_or_agent_is_named_once_with_what_there_is(capsys):
+    from evobt.evo.cli import main
+
+    assert main(["vocab", "nope"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == (
+        "evobt: error: unknown environment 'nope': no close match in the environments "
+        "(available: platformer, fetch)"
+    )
+    from evobt.envs.agents import make_agent
+    from evobt.envs.platformer.env import PlatformerEnv
+
+    with pytest.raises(ValueError, match="'zzz': no close match in the agents"):
+        make_agent("zzz", PlatformerEnv())
