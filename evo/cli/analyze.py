@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
 from evobt.evo.cli.common import add_env_args, env_from_args, int_between
 from evobt.evo.inputs import UserError, load_tree
@@ -14,12 +15,18 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     """Run the tree from a grid of initial states; draw where each run ends (or print JSON)."""
     from evobt.evo.analysis.portrait import draw_region, region
 
+    if args.output and not args.json and Path(args.output).suffix.lower() != ".png":
+        raise UserError(f"{args.output}: the region is drawn as a PNG; use a .png file name")
     env = env_from_args(args.env, args)
     tree = load_tree(args.tree, env.vocabulary())
     offered = list(env.state_axes())
     if len(offered) < 2:
         raise UserError(f"{args.env} offers no initial-state axes to analyse (state_axes)")
     axes = args.axes.split(",") if args.axes else offered[:2]
+    if len(set(axes)) != len(axes):
+        raise UserError(
+            f"--axes {args.axes}: name two different axes (offered: {', '.join(offered)})"
+        )
     seed = args.seed if args.seed is not None else env.seeds("test", 1)[0]
     try:
         result = region(env, tree, seed, axes, args.grid)

@@ -61,3 +61,18 @@ def test_draw_marks_starts_that_cannot_be_placed(tmp_path):
     res = region(env, parse(LECTURE_TREE, env.vocabulary()), 0, ("x", "y"), grid=5)
     assert any(p["outcome"] == "no start" for p in res["points"])
     assert draw_region(res, tmp_path / "m.png").exists()
+
+
+@pytest.mark.parametrize(
+    ("more", "message"),
+    [
+        (["-o", "region"], "region: the region is drawn as a PNG; use a .png file name"),
+        (["-o", "a.txt"], "a.txt: the region is drawn as a PNG"),
+        (["--axes", "battery,battery"], "--axes battery,battery: name two different axes"),
+    ],
+)
+def test_analyze_refuses_an_output_it_would_not_write_and_one_axis_twice(capsys, more, message):
+    from evobt.evo.cli import main
+
+    assert main(["analyze", "(-> move_to_goal)", "--env", "fetch", "--grid", "2", *more]) == 2
+    assert message in capsys.readouterr().err
