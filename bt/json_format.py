@@ -122,7 +122,8 @@ def from_dict(
             kids = d["children"]
             if not isinstance(kids, list) or not kids:
                 raise fail(
-                    f"'children' must be a non-empty list, found {_json_type(kids)}",
+                    f"'children' must be a non-empty list, found "
+                    f"{'an empty list' if kids == [] else _json_type(kids)}",
                     at + ".children",
                 )
             children = tuple(build(c, f"{at}.children[{j}]", level + 1) for j, c in enumerate(kids))

@@ -60,13 +60,14 @@ class Node:
     def build(cls, params: tuple[int, ...], children: tuple[Node, ...]) -> Node:
         """A node of this kind from its parameters and children (every format's parser
         builds nodes this way). Raises ValueError for a wrong number of children."""
+        what = f"({cls.keyword} ...)" if cls.keyword else cls.__name__
         if cls.childless:
             if children:
-                raise ValueError(f"takes no children, found {len(children)}")
+                raise ValueError(f"{what} takes no children, found {len(children)}")
             return cls(*params)  # type: ignore[call-arg]
         if cls.one_child:
             if len(children) != 1:
-                raise ValueError(f"takes exactly one child, found {len(children)}")
+                raise ValueError(f"{what} takes exactly one child, found {len(children)}")
             return cls(*params, children[0])  # type: ignore[call-arg]
         return cls(*params, tuple(children))  # type: ignore[call-arg]
 
@@ -99,7 +100,7 @@ class Leaf(Node):
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not LEAF_NAME.match(self.name):
             raise ValueError(
-                f"invalid leaf name {self.name!r}: expected letters, digits and "
+                f"invalid leaf name {self.name!r}: expected ASCII letters, digits and "
                 "_ - . : / < > = + %, not starting with a digit"
             )
         if self.name in KIND_BY_KEYWORD:

@@ -106,8 +106,8 @@ class _Parser:
             raise self.err(f"{tok!r} is a node keyword and must follow '(' as in '({tok} a b)'", i)
         if not _NAME.match(tok):
             raise self.err(
-                f"invalid leaf name {tok!r}: expected letters, digits and _ - . : / < > = + %,"
-                " not starting with a digit",
+                f"invalid leaf name {tok!r}: expected ASCII letters, digits and "
+                "_ - . : / < > = + %, not starting with a digit",
                 i,
             )
         vocabulary = self.vocabulary

@@ -92,8 +92,8 @@ def leaf_error(body: str, **kw) -> TreeError:
         ('<Action ID="a"><b/></Action>', "<Action>: a leaf cannot have child elements"),
         (
             '<Action ID="a b"/>',
-            "<Action>: invalid leaf name 'a b': expected letters, digits and _ - . : / < > = + "
-            "%, not starting with a digit",
+            "<Action>: invalid leaf name 'a b': expected ASCII letters, digits and "
+            "_ - . : / < > = + %, not starting with a digit",
         ),
         (  # BT.CPP takes an ID that no registered node has for the tree's: a subtree
             '<Action ID="Action"/>',

@@ -2,6 +2,7 @@
 regular file (a folder, a FIFO, /dev/zero, a pipe) is read once or refused, never waited on."""
 
 import os
+import re
 import subprocess
 import sys
 import time
@@ -93,3 +94,16 @@ def test_a_known_leaf_with_children_is_called_a_leaf():
     xml = '<root BTCPP_format="4"><BehaviorTree ID="M"><go><near/></go></BehaviorTree></root>'
     with pytest.raises(TreeError, match="<go>: a leaf cannot have child elements"):
         load(xml, voc)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("(always-success x)", "(always-success ...) takes no children, found 1"),
+        ('{"type": "Sequence", "children": []}', "non-empty list, found an empty list"),
+        ("(-> ünï)", "expected ASCII letters"),
+    ],
+)
+def test_malformed_nodes_are_named_in_their_errors(text, message):
+    with pytest.raises(TreeError, match=re.escape(message)):
+        load(text)
