@@ -85,6 +85,13 @@ def cmd_resume(args: argparse.Namespace) -> int:
         )
     else:
         print(f"evobt: resuming {run_dir} after generation {evo.generation}", file=sys.stderr)
+        target = evo.conf.generations if args.generations is None else args.generations
+        if target <= evo.generation:
+            print(
+                f"evobt: {run_dir} has {evo.generation} generations already (asked for "
+                f"{target}): nothing to run; --generations N continues it to N",
+                file=sys.stderr,
+            )
     return _finish(evo, args.generations)
 
 

@@ -819,3 +819,13 @@ def test_options_that_do_not_fit_the_run_name_the_option(tmp_path, capsys):
     assert main(["resume", str(d), "--dask-address", "tcp://127.0.0.1:1", "-q"]) == 2
     err = capsys.readouterr().err
     assert "--dask-address is for the dask backend" in err and "'serial'" in err
+
+
+def test_a_resume_with_nothing_to_run_says_so(tmp_path, capsys):
+    from evobt.evo.cli.main import main
+
+    d = run_toy(tmp_path, generations=3)
+    log = (d / "log.csv").read_text()
+    assert main(["resume", str(d), "--generations", "2", "-q"]) == 0
+    assert "has 3 generations already (asked for 2): nothing to run" in capsys.readouterr().err
+    assert (d / "log.csv").read_text() == log
